@@ -505,8 +505,11 @@ impl OutOfPlane {
 
     /// Where the cached discretization and output maps were computed (the
     /// schedule and step size, the schedule): with a schedule tolerance
-    /// they may lag behind the current schedule, so that a restored state
-    /// continues bit for bit only with the same ones ([`Self::restore_caches`]).
+    /// the discretization may lag behind the current schedule, so that a
+    /// restored state continues bit for bit only with the same one
+    /// ([`Self::restore_caches`]); the output maps follow from it and the
+    /// schedule of the outputs ([`Self::outputs`]), and their key only
+    /// spares recomputing them.
     pub fn cache_keys(&self) -> (Option<(Schedule, f64)>, Option<Schedule>) {
         (
             self.step.as_ref().map(|st| (st.schedule, st.h)),
@@ -540,15 +543,21 @@ impl OutOfPlane {
 
     /// The outputs at the current state with the schedule and forcing of
     /// the communication point. Every output is linear in the state, the
-    /// generalized forces and alpha: the maps are cached per schedule.
+    /// generalized forces and alpha, through maps at one schedule: that of
+    /// the last step's matrices when it serves `s` (within the tolerance,
+    /// the same matrices as the motion used), else `s` itself. So the maps
+    /// are a function of the state and `s`, never of which outputs were
+    /// read before or when (issue 6: with a tolerance, maps kept from the
+    /// last read made the outputs depend on the read history); they are
+    /// cached by that schedule.
     pub fn outputs(&mut self, s: &Schedule, f: &Forcing) -> Result<Outputs, String> {
         let db = &self.model.database;
-        let fresh = self
-            .maps
-            .as_ref()
-            .is_none_or(|m| !m.schedule.serves(s, db, self.tolerance, false));
-        if fresh {
-            self.maps = Some(Box::new(self.model.output_maps(s)?));
+        let at = match &self.step {
+            Some(st) if st.schedule.serves(s, db, self.tolerance, false) => st.schedule,
+            _ => *s,
+        };
+        if self.maps.as_ref().is_none_or(|m| m.schedule != at) {
+            self.maps = Some(Box::new(self.model.output_maps(&at)?));
         }
         let maps = self.maps.as_ref().expect("just set");
         let w = &mut self.work;
