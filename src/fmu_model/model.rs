@@ -4,7 +4,7 @@
 
 use super::variables::{self, vr, UNITS};
 use crate::fmi::model::{
-    Fmi2Model, InstantiateContext, LogCategory, Logger, ModelError, Phase, StepOutcome,
+    Fmi2Model, InstantiateContext, LogCategory, Logger, ModelError, NullLogger, Phase, StepOutcome,
 };
 use crate::fmi::variable::{Unit, Variable};
 use crate::model::deployment::{Deployment, Event, Hold, COORDINATE_NAMES};
@@ -155,6 +155,11 @@ pub struct FoldingWing {
     transonic: bool,
     /// Outputs at the current communication point (cleared by any change).
     cached: Option<Outputs>,
+    /// Whether building the out-of-plane model for the outputs before
+    /// initialization ([`Self::early_model`]) was tried with the current
+    /// parameters, and whether `out_of_plane` comes from it.
+    early_tried: bool,
+    early: bool,
 }
 
 /// `flutter.speed` where there is no flutter (or no database), m/s.
@@ -195,6 +200,8 @@ impl FoldingWing {
             out_of_plane: None,
             transonic: false,
             cached: None,
+            early_tried: false,
+            early: false,
         }
     }
 
@@ -278,6 +285,37 @@ impl FoldingWing {
             theta1_dot,
             phi_dot,
         }
+    }
+
+    /// Before fmi2ExitInitializationMode builds the out-of-plane model,
+    /// build it for the outputs, at rest, when they are first read: they
+    /// must be those the initialized instance gives for the same inputs
+    /// (the incidence's lift, the inertial loads, the flutter speed), as
+    /// one master reads them in initialization mode and another only after
+    /// it (issue 6: libcosim against fmpy's loop). Setting a parameter
+    /// drops it; fmi2ExitInitializationMode builds the model again (from
+    /// the process's caches) and reports any error.
+    fn early_model(&mut self) {
+        let at_start = self.deployment.state.time == self.start_time && self.applied_impulse == 0.0;
+        if self.out_of_plane.is_some() || self.early_tried || !at_start {
+            return;
+        }
+        self.early_tried = true;
+        if let Ok(Some(mut oop)) = self.build_out_of_plane(&mut NullLogger) {
+            oop.tolerance = self.schedule_tolerance;
+            self.out_of_plane = Some(oop);
+            self.early = true;
+            self.cached = None;
+        }
+    }
+
+    /// Forget the model [`Self::early_model`] built (its parameters change).
+    fn drop_early_model(&mut self) {
+        if self.early {
+            self.out_of_plane = None;
+            self.early = false;
+        }
+        self.early_tried = false;
     }
 
     /// The out-of-plane outputs now (zero without the aeroelastic model).
@@ -609,6 +647,7 @@ impl Fmi2Model for FoldingWing {
         if r == vr::SCHEDULE_TOLERANCE {
             return self.schedule_tolerance;
         }
+        self.early_model();
         let s = &self.deployment.state;
         let p = &self.params;
         match r {
@@ -659,7 +698,8 @@ impl Fmi2Model for FoldingWing {
         match r {
             vr::AERO_ENABLED => self.params.aero_enabled,
             vr::AEROELASTIC_ENABLED => self.request != AeroelasticRequest::Off,
-            vr::AEROELASTIC_ACTIVE => self.out_of_plane.is_some(),
+            // (Not yet with a model built early for the outputs.)
+            vr::AEROELASTIC_ACTIVE => self.out_of_plane.is_some() && !self.early,
             vr::INNER_LOCKED => s.hold[0] == Hold::Lock,
             vr::OUTER_LOCKED => s.hold[1] == Hold::Lock,
             vr::DEPLOYED => s.deployed_at().is_some(),
@@ -682,16 +722,21 @@ impl Fmi2Model for FoldingWing {
         self.cached = None;
         if r == vr::SCHEDULE_TOLERANCE {
             self.schedule_tolerance = value;
+            if let Some(oop) = &mut self.out_of_plane {
+                oop.tolerance = value;
+            }
         } else if let Some(v) = input_slot(&mut self.inputs, r) {
             *v = value;
         } else if let Some(v) = param_slot(&mut self.params, r) {
             *v = value;
             self.deployment = Deployment::new(self.params.clone(), self.start_time);
+            self.drop_early_model();
         }
     }
 
     fn set_boolean(&mut self, r: u32, value: bool) {
         self.cached = None;
+        self.drop_early_model();
         if r == vr::AEROELASTIC_ENABLED {
             self.request = if value {
                 AeroelasticRequest::Required
@@ -715,6 +760,7 @@ impl Fmi2Model for FoldingWing {
         }
         self.transonic = false;
         self.cached = None;
+        (self.early, self.early_tried) = (false, true);
         Ok(())
     }
 
@@ -757,6 +803,18 @@ impl Fmi2Model for FoldingWing {
                 ..self.schedule_now()
             };
             let forcing = self.forcing(mid(before.1.x, s.qd.x), mid(before.1.y, s.qd.y));
+            // A wing at rest over the step (on its locks, say) is in its
+            // configuration exactly: matrices computed on the way there,
+            // within the schedule tolerance, would otherwise serve it for
+            // good (issue 7: the deployed wing kept those of short of the
+            // locks).
+            if before.0 == s.q {
+                if let (Some((at, _)), _) = oop.cache_keys() {
+                    if (at.theta1, at.phi) != (schedule.theta1, schedule.phi) {
+                        oop.invalidate();
+                    }
+                }
+            }
             let advanced = oop.advance(step_size, &schedule, &forcing);
             self.out_of_plane = Some(oop);
             if let Err(why) = advanced {
@@ -813,7 +871,9 @@ impl Fmi2Model for FoldingWing {
         });
         out.push(self.transonic as u8);
         out.extend_from_slice(&self.schedule_tolerance.to_le_bytes());
-        match &self.out_of_plane {
+        // (A model built early for the outputs is no state: at rest, and
+        // built again from the parameters when they are read.)
+        match self.out_of_plane.as_ref().filter(|_| !self.early) {
             None => out.push(0),
             Some(oop) => {
                 out.push(1);
