@@ -155,10 +155,28 @@ def run_fmpy(ssp_archive, stop_time, step):
     """fmpy's SSP support: fmpy.ssp.ssd reads the package, FMU2Slave runs
     each component, and this loop is the master, in libcosim's order (every
     component steps, then every connection is transferred), which is also
-    fmpy.ssp.simulation's order. fmpy's own simulate_ssp cannot run this
-    system: it starts every connector at 0.0 instead of at the outputs'
-    initial values, and FoldingWing refuses sound_speed = 0 (range [1,
-    2000] m/s)."""
+    fmpy.ssp.simulation's order.
+
+    fmpy's own fmpy.ssp.simulate_ssp cannot run this system, and no SSD
+    feature it honours changes that (fmpy 0.3.32, fmpy/ssp/simulation.py):
+    it sets every connector to 0.0 (lines 179-180) and, in do_step, every
+    input connector's value into its FMU before each doStep (lines
+    127-129); the connections are applied only after every component has
+    stepped (lines 202-204), so each wing's first doStep is preceded by
+    setReal(sound_speed = 0), which FoldingWing refuses (range [1, 2000]
+    m/s) and simulate_ssp raises. What could give a first value does not:
+    the SSD's ParameterBindings are read (fmpy/ssp/ssd.py, _handle_element)
+    but simulation.py never applies them; only the caller's parameter_set
+    argument is set (set_parameters, lines 55-69, called at line 107 before
+    enterInitializationMode), and line 129 overwrites it for inputs before
+    the first step; SSP 1.0 connectors have no start value (ssd.py
+    get_connectors keeps only name and kind; ssc:Real has only a unit in
+    SystemStructureCommon.xsd) and the `input` argument (lines 193-196)
+    sets only the system's own connectors, which reach the components
+    through the connections after the first step. Accepting sound_speed = 0
+    would weaken the wing's range check (Mach = V / a), so this loop is
+    fmpy's SSP support instead (test_ssp.py checks that simulate_ssp still
+    fails this way)."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
     from fmpy.ssp.ssd import read_ssd

@@ -3,7 +3,12 @@
 fmpy container FMU: the same results within stated tolerances.
 
 - libcosim and fmpy (fmpy.ssp reads the SSD, FMU2Slave runs it in the same
-  order as libcosim) are the same scheme: they agree to round-off (1e-8).
+  order as libcosim) are the same scheme: they agree to round-off (1e-8),
+  with the aeroelastic model on too. (They differed by 2.8e-4 m in altitude
+  while the wing's outputs in initialization mode, which this loop
+  transfers, lacked the aeroelastic model's feedthrough that libcosim
+  reads after exitInitializationMode: issue 6.)
+- fmpy's own simulate_ssp cannot run the package (see that test).
 - The container FMU transfers and samples in its own order: trajectory and
   angles agree to 1e-3 (m, m/s, rad), the loads, which jump at the lock
   impacts, in their time integral to 1 %.
@@ -62,18 +67,25 @@ def test_libcosim_deploys_the_four_wings(libcosim_run):
     assert abs(series[("missile", "alpha")][0] - 0.05) < 2e-3
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="with the out-of-plane aeroelastic model on (the packaged FMU's default since issue 5) "
-    "libcosim and the fmpy loop differ by 2.8e-4 m in altitude after the run: not yet explained "
-    "(suspects: the root loads' feedthrough of the wings' inputs and the masters' transfer order, "
-    "or output caches that depend on what was read before); open in issue 6",
-)
 def test_libcosim_and_fmpy_agree_to_round_off(package, libcosim_run):
     fmpy_run = missile_ssp.run_fmpy(package[4], STOP, STEP)
     worst = missile_ssp.differences(libcosim_run, fmpy_run)
     for key, d in worst.items():
         assert d < 1e-8, f"{key}: libcosim and fmpy differ by {d}"
+
+
+def test_fmpy_simulate_ssp_gives_the_wings_sound_speed_zero_at_the_first_step(package, capfd):
+    """fmpy's own SSP master, fmpy.ssp.simulate_ssp, sets every connector
+    to 0.0 and sets the inputs from them before the first doStep, and no
+    SSD feature it reads changes that (missile_ssp.run_fmpy gives the
+    lines of fmpy): the wing refuses sound_speed = 0 and the run stops.
+    Should a later fmpy start the connectors at the outputs' values, this
+    fails: then add simulate_ssp to the agreement tests."""
+    from fmpy.ssp.simulation import simulate_ssp
+
+    with pytest.raises(Exception, match="fmi2SetReal"):
+        simulate_ssp(str(package[4]), stop_time=2 * STEP, step_size=STEP)
+    assert "sound_speed = 0 is outside its range [1, 2000]" in capfd.readouterr().out
 
 
 def test_the_container_fmu_agrees_with_libcosim(package, libcosim_run):
