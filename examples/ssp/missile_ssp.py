@@ -155,7 +155,8 @@ def run_fmpy(ssp_archive, stop_time, step):
     """fmpy's SSP support: fmpy.ssp.ssd reads the package, FMU2Slave runs
     each component, and this loop is the master, in libcosim's order (every
     component steps, then every connection is transferred), which is also
-    fmpy.ssp.simulation's order.
+    fmpy.ssp.simulation's order, and with libcosim's communication points:
+    the two then agree bit for bit.
 
     fmpy's own fmpy.ssp.simulate_ssp cannot run this system, and no SSD
     feature it honours changes that (fmpy 0.3.32, fmpy/ssp/simulation.py):
@@ -220,9 +221,15 @@ def run_fmpy(ssp_archive, stop_time, step):
     n = int(round(stop_time / step))
     series = {key: [] for key in RECORDED}
     times = []
+    # libcosim's time arithmetic: communication points in whole nanoseconds,
+    # converted to seconds, and each step their difference (which differs
+    # from `step` in the last bits at some steps, and the missile's
+    # integration with it).
+    ns = int(round(step * 1e9))
+    point = [k * ns / 1e9 for k in range(n + 1)]
     for k in range(n):
         for slave, _ in components.values():
-            slave.doStep(currentCommunicationPoint=k * step, communicationStepSize=step)
+            slave.doStep(currentCommunicationPoint=point[k], communicationStepSize=point[k + 1] - point[k])
         # Recorded right after the step, before the transfer, as libcosim's
         # observers see it (a wing's loads then use its inputs of the step).
         times.append((k + 1) * step)

@@ -3,11 +3,13 @@
 fmpy container FMU: the same results within stated tolerances.
 
 - libcosim and fmpy (fmpy.ssp reads the SSD, FMU2Slave runs it in the same
-  order as libcosim) are the same scheme: they agree to round-off (1e-8),
-  with the aeroelastic model on too. (They differed by 2.8e-4 m in altitude
-  while the wing's outputs in initialization mode, which this loop
-  transfers, lacked the aeroelastic model's feedthrough that libcosim
-  reads after exitInitializationMode: issue 6.)
+  order as libcosim, at libcosim's communication points) are the same
+  scheme: they agree bit for bit, with the aeroelastic model on too. (They
+  differed by 2.8e-4 m in altitude while the wing's outputs in
+  initialization mode, which this loop transfers, lacked the aeroelastic
+  model's feedthrough that libcosim reads after exitInitializationMode,
+  issue 6; and by 1e-12 m while this loop stepped by `step` where libcosim
+  steps by the difference of its communication points, a few ulps off.)
 - fmpy's own simulate_ssp cannot run the package (see that test).
 - The container FMU transfers and samples in its own order: trajectory and
   angles agree to 1e-3 (m, m/s, rad), the loads, which jump at the lock
@@ -67,11 +69,12 @@ def test_libcosim_deploys_the_four_wings(libcosim_run):
     assert abs(series[("missile", "alpha")][0] - 0.05) < 2e-3
 
 
-def test_libcosim_and_fmpy_agree_to_round_off(package, libcosim_run):
+def test_libcosim_and_fmpy_agree_bit_for_bit(package, libcosim_run):
     fmpy_run = missile_ssp.run_fmpy(package[4], STOP, STEP)
-    worst = missile_ssp.differences(libcosim_run, fmpy_run)
-    for key, d in worst.items():
-        assert d < 1e-8, f"{key}: libcosim and fmpy differ by {d}"
+    assert np.array_equal(libcosim_run[0], fmpy_run[0])
+    for key in missile_ssp.RECORDED:
+        a, b = libcosim_run[1][key], fmpy_run[1][key]
+        assert np.array_equal(a, b), f"{key}: libcosim and fmpy differ by {np.max(np.abs(a - b))}"
 
 
 def test_fmpy_simulate_ssp_gives_the_wings_sound_speed_zero_at_the_first_step(package, capfd):
