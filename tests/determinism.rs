@@ -15,6 +15,17 @@ use foldingwing::fmu_model::FoldingWing;
 
 const H: f64 = 1e-3;
 
+/// An instance with the database of `common::aero_resources` (None, the
+/// test skipping, without one).
+fn aero_instance() -> Option<FoldingWing> {
+    let dir = common::aero_resources()?;
+    let ctx = InstantiateContext {
+        resource_dir: Some(dir.to_path_buf()),
+        ..Default::default()
+    };
+    Some(FoldingWing::instantiate(&ctx).unwrap())
+}
+
 /// Every Real output, bit for bit.
 fn outputs(m: &mut FoldingWing) -> Vec<(&'static str, u64)> {
     FoldingWing::variables()
@@ -27,12 +38,7 @@ fn outputs(m: &mut FoldingWing) -> Vec<(&'static str, u64)> {
 /// A wing that opens in flight, accelerating: the schedule moves in every
 /// direction (theta1, phi, V, Mach) while the wing opens, then only in V.
 fn wing(tolerance: f64) -> Option<FoldingWing> {
-    let dir = common::aero_resources()?;
-    let ctx = InstantiateContext {
-        resource_dir: Some(dir.to_path_buf()),
-        ..Default::default()
-    };
-    let mut m = FoldingWing::instantiate(&ctx).unwrap();
+    let mut m = aero_instance()?;
     m.setup_experiment(0.0, None);
     m.set_real(vr::SCHEDULE_TOLERANCE, tolerance);
     m.exit_initialization(&mut VecLogger::default()).unwrap();
@@ -141,14 +147,9 @@ fn a_state_restored_mid_run_ends_bit_identical() {
 
 #[test]
 fn the_outputs_in_initialization_mode_are_those_after_it() {
-    let Some(dir) = common::aero_resources() else {
+    let Some(mut m) = aero_instance() else {
         return;
     };
-    let ctx = InstantiateContext {
-        resource_dir: Some(dir.to_path_buf()),
-        ..Default::default()
-    };
-    let mut m = FoldingWing::instantiate(&ctx).unwrap();
     m.setup_experiment(0.0, None);
     set_inputs(&mut m, 0);
     // Read, then a parameter changes (the model read for the outputs is
@@ -174,14 +175,9 @@ fn the_outputs_in_initialization_mode_are_those_after_it() {
 fn the_locked_wing_steps_with_the_locked_configurations_matrices() {
     use foldingwing::timedomain::outofplane::Schedule;
     for tolerance in [0.01, 0.1] {
-        let Some(dir) = common::aero_resources() else {
+        let Some(mut m) = aero_instance() else {
             return;
         };
-        let ctx = InstantiateContext {
-            resource_dir: Some(dir.to_path_buf()),
-            ..Default::default()
-        };
-        let mut m = FoldingWing::instantiate(&ctx).unwrap();
         let log = &mut VecLogger::default();
         m.setup_experiment(0.0, None);
         m.set_real(vr::SCHEDULE_TOLERANCE, tolerance);
