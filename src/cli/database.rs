@@ -23,6 +23,18 @@ pub struct DatabaseArgs {
     /// Number of lag roots shared by the grid (default: the database's).
     #[arg(long)]
     pub lags: Option<usize>,
+    /// Evaluations of the search for the shared lags (0: the geometric
+    /// spread of earlier versions; default: the database's).
+    #[arg(long)]
+    pub lag_evaluations: Option<usize>,
+    /// Lawson (minimax) iterations per element (0: least squares; default:
+    /// the database's).
+    #[arg(long)]
+    pub minimax: Option<usize>,
+    /// The reduced frequencies to tabulate and fit, comma separated, the
+    /// first 0 (default: the database's).
+    #[arg(long, value_delimiter = ',')]
+    pub k: Option<Vec<f64>>,
     /// Print the fit error of every grid point.
     #[arg(long)]
     pub report: bool,
@@ -51,6 +63,15 @@ pub fn run(a: &DatabaseArgs) -> Result<(), String> {
     let mut o = DatabaseOptions::for_params(&p);
     if let Some(l) = a.lags {
         o.lags = l;
+    }
+    if let Some(v) = a.lag_evaluations {
+        o.lag_evaluations = v;
+    }
+    if let Some(v) = a.minimax {
+        o.minimax = v;
+    }
+    if let Some(k) = &a.k {
+        o.k = k.clone();
     }
     if a.no_flutter_table {
         o.flutter = None;

@@ -59,7 +59,9 @@
 use super::flutter_table::{FlutterTable, FlutterTableOptions, NO_FLUTTER};
 use super::minstate::{self, MinStateOptions, SharedLags};
 use super::rational::RationalAero;
-use super::rfa::{fit_roger, fit_roger_grid, RfaError, RogerFit};
+use super::rfa::{
+    fit_roger, fit_roger_grid, fit_roger_minimax, geometric_lags, optimize_lags, RfaError, RogerFit,
+};
 use crate::aero::gaf::{self, AeroOptions};
 use crate::aero::{Mesh, MeshOptions};
 use crate::flutter::wing::modes_at_boxes;
@@ -92,6 +94,14 @@ pub struct DatabaseOptions {
     pub k: Vec<f64>,
     /// Number of lag roots shared by the grid (Roger's form).
     pub lags: usize,
+    /// Evaluations of the Nelder-Mead search of the shared lags
+    /// ([`optimize_lags`]); 0: the older search of a geometric spread's two
+    /// ends ([`fit_roger_grid`]).
+    pub lag_evaluations: usize,
+    /// Lawson iterations per element refining each grid point's least
+    /// squares towards the minimax fit ([`fit_roger_minimax`]); 0: least
+    /// squares.
+    pub minimax: usize,
     /// The form of the fit.
     pub form: FitForm,
     /// The flutter boundary table built with the database (None: none).
@@ -110,8 +120,13 @@ impl DatabaseOptions {
             theta1: vec![60.0 * deg, 90.0 * deg, p.lock_theta1],
             phi: (0..=12).map(|i| 15.0 * i as f64 * deg).collect(),
             mach: vec![0.0, 0.5, 0.8, 0.95, 1.2, 2.0, 3.0],
-            k: vec![0.0, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5],
-            lags: 6,
+            k: vec![
+                0.0, 0.01, 0.02, 0.035, 0.05, 0.075, 0.1, 0.125, 0.15, 0.175, 0.2, 0.25, 0.3, 0.35,
+                0.4, 0.45, 0.5,
+            ],
+            lags: 8,
+            lag_evaluations: 200,
+            minimax: 10,
             form: FitForm::Roger,
             flutter: Some(FlutterTableOptions::default()),
             mesh: MeshOptions::default(),
@@ -346,6 +361,12 @@ pub fn shape_hash(p: &Params, o: &DatabaseOptions) -> u64 {
             }
         }
     }
+    // (Hashed only when set, so that the tables' hash, which zeroes them,
+    // is that of the versions before them.)
+    if o.lag_evaluations != 0 || o.minimax != 0 {
+        put(o.lag_evaluations as f64);
+        put(o.minimax as f64);
+    }
     for v in [
         o.lags as f64,
         o.mesh.strips as f64,
@@ -579,12 +600,13 @@ fn roger_point(
     table: &[DMatrix<Complex64>],
     lags: &[f64],
     piston: bool,
+    minimax: usize,
 ) -> Result<([DMatrix<f64>; 3], DMatrix<f64>), RfaError> {
     let (n, m) = table[0].shape();
     let fit = if piston {
         fit_roger(ks, table, &[])?
     } else {
-        fit_roger(ks, table, lags)?
+        fit_roger_minimax(ks, table, lags, minimax)?
     };
     let mut d = DMatrix::zeros(n, lags.len() * m);
     if !piston {
@@ -699,6 +721,8 @@ impl Database {
             p,
             &DatabaseOptions {
                 lags: 0,
+                lag_evaluations: 0,
+                minimax: 0,
                 form: FitForm::Roger,
                 flutter: None,
                 ..o.clone()
@@ -738,25 +762,14 @@ impl Database {
             ));
         }
         progress("aerodynamic database: fitting Roger's form with shared lags");
-        let sub: Vec<Vec<DMatrix<Complex64>>> = cells
-            .iter()
-            .zip(tables)
-            .filter(|((_, _, m), _)| !piston(*m))
-            .map(|(_, t)| t.q.clone())
-            .collect();
-        let lags = if sub.is_empty() {
-            super::rfa::geometric_lags(0.1, 1.0, o.lags)
-        } else {
-            let (fits, _) = fit_roger_grid(&o.k, &sub, o.lags)?;
-            fits[0].lags.clone()
-        };
+        let lags = Database::shared_lags(o, &cells, tables, progress)?;
         let (roots, e) = roger_form(&lags, n);
         let points: Vec<GridPoint> = cells
             .par_iter()
             .zip(tables)
             .map(|(&(_, _, m), t)| {
-                let (a, d) = roger_point(&o.k, &t.q, &lags, piston(m))?;
-                let (out_a, out_d) = roger_point(&o.k, &t.outputs, &lags, piston(m))?;
+                let (a, d) = roger_point(&o.k, &t.q, &lags, piston(m), o.minimax)?;
+                let (out_a, out_d) = roger_point(&o.k, &t.outputs, &lags, piston(m), o.minimax)?;
                 let mut pt = GridPoint {
                     a,
                     d,
@@ -794,6 +807,72 @@ impl Database {
         })
     }
 
+    /// Roger's lags shared by the doublet-lattice points of the grid: the
+    /// Nelder-Mead search of [`optimize_lags`] over the Mach numbers as
+    /// groups (every Mach number's worst element counts), within
+    /// [k_1 / 2, k_max] (lags beyond the fitted range saturate there and
+    /// left the high-frequency modes undamped at low speed: spurious
+    /// flutter at 30 m/s), from the geometric spread of [`fit_roger_grid`]
+    /// (that spread alone with `lag_evaluations` = 0).
+    fn shared_lags(
+        o: &DatabaseOptions,
+        cells: &[(f64, f64, f64)],
+        tables: &[PointTables],
+        progress: &mut dyn FnMut(&str),
+    ) -> Result<Vec<f64>, DatabaseError> {
+        let piston = |m: f64| m >= crate::aero::piston::MACH_MIN;
+        let dlm: Vec<f64> = o.mach.iter().copied().filter(|&m| !piston(m)).collect();
+        if dlm.is_empty() || o.lags == 0 {
+            return Ok(geometric_lags(0.1, 1.0, o.lags));
+        }
+        let sub: Vec<Vec<DMatrix<Complex64>>> = cells
+            .iter()
+            .zip(tables)
+            .filter(|((_, _, m), _)| !piston(*m))
+            .map(|(_, t)| t.q.clone())
+            .collect();
+        let (fits, _) = fit_roger_grid(&o.k, &sub, o.lags)?;
+        let start = fits[0].lags.clone();
+        if o.lag_evaluations == 0 {
+            return Ok(start);
+        }
+        let groups: Vec<Vec<&[DMatrix<Complex64>]>> = dlm
+            .iter()
+            .map(|&mach| {
+                cells
+                    .iter()
+                    .zip(tables)
+                    .filter(|((_, _, m), _)| *m == mach)
+                    .map(|(_, t)| t.q.as_slice())
+                    .collect()
+            })
+            .collect();
+        let k_max = o.k.iter().copied().fold(0.0, f64::max);
+        let k_min =
+            o.k.iter()
+                .copied()
+                .filter(|&k| k > 0.0)
+                .fold(k_max, f64::min);
+        let bounds = (0.5 * k_min, k_max);
+        progress(&format!(
+            "aerodynamic database: searching {} lags shared by {} Mach numbers ({} evaluations)",
+            o.lags,
+            dlm.len(),
+            o.lag_evaluations
+        ));
+        let (lags, errors) = optimize_lags(&o.k, &groups, &start, bounds, o.lag_evaluations)?;
+        let line: Vec<String> = dlm
+            .iter()
+            .zip(&errors)
+            .map(|(m, e)| format!("M {m}: {:.2} %", 100.0 * e))
+            .collect();
+        progress(&format!(
+            "aerodynamic database: lags {lags:.4?}, worst least-squares fit error {}",
+            line.join(", ")
+        ));
+        Ok(lags)
+    }
+
     /// The minimum-state form: R and E fitted once on Q_hh of every
     /// doublet-lattice point, then D (and A1, A2) per point for Q_hh and
     /// the output rows; piston-theory points get A0 + A1 p (D = 0).
@@ -827,8 +906,9 @@ impl Database {
             .zip(tables)
             .map(|(&(_, _, m), t)| {
                 let (a, d, out_a, out_d) = if piston(m) || nl == 0 {
-                    let q = roger_point(&o.k, &t.q, &[], true).expect("k = 0 is tabulated");
-                    let y = roger_point(&o.k, &t.outputs, &[], true).expect("k = 0 is tabulated");
+                    let q = roger_point(&o.k, &t.q, &[], true, 0).expect("k = 0 is tabulated");
+                    let y =
+                        roger_point(&o.k, &t.outputs, &[], true, 0).expect("k = 0 is tabulated");
                     (
                         q.0,
                         DMatrix::zeros(n, nl),
@@ -1362,7 +1442,7 @@ mod tests {
         assert_eq!(pt.out_d.norm(), 0.0);
         assert!(pt.fit_error < 1e-8, "{}", pt.fit_error);
         assert!(pt.output_fit_error < 1e-8, "{}", pt.output_fit_error);
-        assert_eq!(db.lags.len(), 6);
+        assert_eq!(db.lags.len(), small().1.lags);
     }
 
     /// Coordinates of the rigid rotation of the whole wing whose z at the

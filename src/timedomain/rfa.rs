@@ -16,6 +16,7 @@
 
 use nalgebra::DMatrix;
 use num_complex::Complex64;
+use rayon::prelude::*;
 
 /// Roger's approximation of one tabulated Q(k).
 #[derive(Clone, Debug, PartialEq)]
@@ -155,6 +156,104 @@ pub fn fit_roger(
     })
 }
 
+/// Roger's fit with the given lags, each element's coefficients then
+/// refined towards the minimax fit of the issue's error measure (the
+/// largest deviation over the tabulated k): Lawson's iteratively
+/// reweighted least squares, `iterations` rounds per element, keeping the
+/// best round (never worse than least squares at the samples). A0 = Q(0)
+/// stays exact.
+pub fn fit_roger_minimax(
+    ks: &[f64],
+    table: &[DMatrix<Complex64>],
+    lags: &[f64],
+    iterations: usize,
+) -> Result<RogerFit, RfaError> {
+    let mut fit = fit_roger(ks, table, lags)?;
+    if iterations == 0 {
+        return Ok(fit);
+    }
+    let (n, m) = table[0].shape();
+    let unknowns = 2 + lags.len();
+    let samples = ks.len() - 1;
+    // Complex basis at k > 0 (columns p, p², p/(p + β)), column-scaled.
+    let cols: Vec<Vec<Complex64>> = ks[1..]
+        .iter()
+        .map(|&k| basis(Complex64::new(0.0, k), lags)[1..].to_vec())
+        .collect();
+    let norms: Vec<f64> = (0..unknowns)
+        .map(|c| {
+            cols.iter()
+                .map(|b| b[c].norm_sqr())
+                .sum::<f64>()
+                .sqrt()
+                .max(1e-300)
+        })
+        .collect();
+    for i in 0..n {
+        for j in 0..m {
+            let y: Vec<Complex64> = table[1..]
+                .iter()
+                .map(|q| q[(i, j)] - table[0][(i, j)].re)
+                .collect();
+            let residual = |x: &[f64]| -> Vec<f64> {
+                (0..samples)
+                    .map(|r| {
+                        let f: Complex64 = (0..unknowns).map(|c| cols[r][c] * x[c]).sum();
+                        (y[r] - f).norm()
+                    })
+                    .collect()
+            };
+            let mut x: Vec<f64> = (0..unknowns)
+                .map(|c| fit.coefficients[1 + c][(i, j)])
+                .collect();
+            let mut r = residual(&x);
+            let mut best = (r.iter().copied().fold(0.0, f64::max), x.clone());
+            if best.0 == 0.0 {
+                continue;
+            }
+            let mut w = vec![1.0 / samples as f64; samples];
+            for _ in 0..iterations {
+                // Lawson's update, then the weighted normal equations.
+                let s: f64 = w.iter().zip(&r).map(|(a, b)| a * b).sum();
+                if s <= 0.0 {
+                    break;
+                }
+                for (wk, rk) in w.iter_mut().zip(&r) {
+                    *wk *= rk / s;
+                }
+                // Rows sqrt(w_k) (Re, Im) of the column-scaled basis.
+                let mut a = DMatrix::<f64>::zeros(2 * samples, unknowns);
+                let mut b = nalgebra::DVector::<f64>::zeros(2 * samples);
+                for rr in 0..samples {
+                    let sw = w[rr].sqrt();
+                    for c in 0..unknowns {
+                        let bc = cols[rr][c] / norms[c];
+                        a[(2 * rr, c)] = sw * bc.re;
+                        a[(2 * rr + 1, c)] = sw * bc.im;
+                    }
+                    b[2 * rr] = sw * y[rr].re;
+                    b[2 * rr + 1] = sw * y[rr].im;
+                }
+                let svd = a.svd(true, true);
+                let cut = 1e-14 * svd.singular_values.max();
+                let Some(z) = svd.solve(&b, cut).ok() else {
+                    break;
+                };
+                x = (0..unknowns).map(|c| z[c] / norms[c]).collect();
+                r = residual(&x);
+                let worst = r.iter().copied().fold(0.0, f64::max);
+                if worst < best.0 {
+                    best = (worst, x.clone());
+                }
+            }
+            for c in 0..unknowns {
+                fit.coefficients[1 + c][(i, j)] = best.1[c];
+            }
+        }
+    }
+    Ok(fit)
+}
+
 /// The fit error as the issue asks for it: for each element, the largest
 /// deviation over the tabulated k divided by that element's largest
 /// magnitude; the worst element's value (elements that are zero
@@ -259,6 +358,108 @@ pub fn fit_roger_grid(
     Ok((fits, errors))
 }
 
+/// The worst fit error ([`fit_error`], least squares) of each group of
+/// tables with `lags`. The tables run in parallel; the maxima are exact
+/// whatever the order, so the result does not depend on the thread count.
+pub fn group_errors(
+    ks: &[f64],
+    groups: &[Vec<&[DMatrix<Complex64>]>],
+    lags: &[f64],
+) -> Result<Vec<f64>, RfaError> {
+    groups
+        .iter()
+        .map(|g| {
+            g.par_iter()
+                .map(|t| Ok(fit_error(&fit_roger(ks, t, lags)?, ks, t)))
+                .try_reduce(|| 0.0, |a, b| Ok(a.max(b)))
+        })
+        .collect()
+}
+
+/// Lag roots shared by groups of tables (the Mach numbers of a grid),
+/// optimized from `start`: Nelder-Mead on ln β, within `bounds`, for
+/// `evaluations` evaluations of the objective Σ_groups ln(worst fit error
+/// of the group), so that every group's worst element counts, relatively,
+/// not only the hardest group's. Returns the lags (ascending) and the
+/// groups' worst errors. Deterministic (a sequential search over a
+/// deterministic objective).
+pub fn optimize_lags(
+    ks: &[f64],
+    groups: &[Vec<&[DMatrix<Complex64>]>],
+    start: &[f64],
+    bounds: (f64, f64),
+    evaluations: usize,
+) -> Result<(Vec<f64>, Vec<f64>), RfaError> {
+    let n = start.len();
+    let (lo, hi) = (bounds.0.ln(), bounds.1.ln());
+    let to_lags = |x: &[f64]| -> Vec<f64> {
+        let mut l: Vec<f64> = x.iter().map(|v| v.clamp(lo, hi).exp()).collect();
+        l.sort_by(|a, b| a.total_cmp(b));
+        l
+    };
+    let count = std::cell::Cell::new(0usize);
+    let objective = |x: &[f64]| -> Result<f64, RfaError> {
+        count.set(count.get() + 1);
+        // Outside the bounds: the clamped point's value, plus a penalty
+        // that leads back inside.
+        let out: f64 = x
+            .iter()
+            .map(|v| (lo - v).max(0.0) + (v - hi).max(0.0))
+            .sum();
+        let e = group_errors(ks, groups, &to_lags(x))?;
+        Ok(e.iter().map(|v| v.max(1e-12).ln()).sum::<f64>() + 10.0 * out)
+    };
+    let x0: Vec<f64> = start.iter().map(|b| b.ln().clamp(lo, hi)).collect();
+    let mut simplex: Vec<(Vec<f64>, f64)> = vec![(x0.clone(), objective(&x0)?)];
+    for i in 0..n {
+        let mut x = x0.clone();
+        // Step towards the middle of the range in ln β.
+        x[i] += if x[i] < 0.5 * (lo + hi) { 0.3 } else { -0.3 };
+        let v = objective(&x)?;
+        simplex.push((x, v));
+    }
+    while count.get() + 2 <= evaluations && n > 0 {
+        simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
+        let centroid: Vec<f64> = (0..n)
+            .map(|i| simplex[..n].iter().map(|p| p.0[i]).sum::<f64>() / n as f64)
+            .collect();
+        let worst = simplex[n].0.clone();
+        let along = |t: f64| -> Vec<f64> {
+            (0..n)
+                .map(|i| centroid[i] + t * (worst[i] - centroid[i]))
+                .collect()
+        };
+        let xr = along(-1.0);
+        let fr = objective(&xr)?;
+        if fr < simplex[0].1 {
+            let xe = along(-2.0);
+            let fe = objective(&xe)?;
+            simplex[n] = if fe < fr { (xe, fe) } else { (xr, fr) };
+        } else if fr < simplex[n - 1].1 {
+            simplex[n] = (xr, fr);
+        } else {
+            let xc = along(0.5);
+            let fc = objective(&xc)?;
+            if fc < simplex[n].1 {
+                simplex[n] = (xc, fc);
+            } else {
+                // Shrink towards the best point.
+                let best = simplex[0].0.clone();
+                for p in simplex.iter_mut().skip(1) {
+                    for i in 0..n {
+                        p.0[i] = best[i] + 0.5 * (p.0[i] - best[i]);
+                    }
+                    p.1 = objective(&p.0)?;
+                }
+            }
+        }
+    }
+    simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
+    let lags = to_lags(&simplex[0].0);
+    let errors = group_errors(ks, groups, &lags)?;
+    Ok((lags, errors))
+}
+
 /// Linear interpolation of Roger coefficients between fits with the same
 /// lags (weights summing to one).
 pub fn blend(fits: &[(&RogerFit, f64)]) -> RogerFit {
@@ -316,6 +517,51 @@ mod tests {
         let (table, _) = exact_table(&ks, &[0.33]);
         let fit = fit_roger(&ks, &table, &[0.1, 1.0]).unwrap();
         let z = fit.eval(0.0);
+        for (a, b) in z.iter().zip(table[0].iter()) {
+            assert!((a - b).norm() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn the_lag_search_finds_the_lags_of_a_table_in_the_form() {
+        // Two tables made of the same two lags (a "grid" of two groups):
+        // from a start away from them the search reaches a fit error near
+        // zero, where the start's is not.
+        let ks: Vec<f64> = (0..12).map(|i| i as f64 * 0.05).collect();
+        let lags = [0.08, 0.35];
+        let (a, _) = exact_table(&ks, &lags);
+        let b: Vec<_> = a
+            .iter()
+            .map(|q| q.transpose() * Complex64::new(0.5, 0.0) + q * Complex64::new(0.2, 0.0))
+            .collect();
+        let groups = vec![vec![a.as_slice()], vec![b.as_slice()]];
+        let start = [0.02, 1.0];
+        let e0 = group_errors(&ks, &groups, &start).unwrap();
+        let (found, e) = optimize_lags(&ks, &groups, &start, (0.01, 2.0), 300).unwrap();
+        assert!(e0.iter().all(|&v| v > 1e-3), "{e0:?}");
+        assert!(e.iter().all(|&v| v < 1e-6), "{e:?} with {found:?}");
+        for (f, l) in found.iter().zip(&lags) {
+            assert!((f - l).abs() < 1e-3 * l, "{found:?}");
+        }
+    }
+
+    #[test]
+    fn the_minimax_refinement_lowers_the_worst_deviation_and_keeps_k_zero_exact() {
+        let ks: Vec<f64> = (0..10).map(|i| i as f64 * 0.06).collect();
+        // Lags the basis does not contain, and a delay: not in the form.
+        let (table, _) = exact_table(&ks, &[0.04, 0.9]);
+        let table: Vec<_> = table
+            .iter()
+            .zip(&ks)
+            .map(|(q, &k)| q * Complex64::new(0.0, -0.8 * k).exp())
+            .collect();
+        let lags = [0.2, 0.5];
+        let ls = fit_roger(&ks, &table, &lags).unwrap();
+        let mm = fit_roger_minimax(&ks, &table, &lags, 20).unwrap();
+        let (e_ls, e_mm) = (fit_error(&ls, &ks, &table), fit_error(&mm, &ks, &table));
+        assert!(e_mm < 0.9 * e_ls, "minimax {e_mm} vs least squares {e_ls}");
+        assert_eq!(mm.coefficients[0], ls.coefficients[0]);
+        let z = mm.eval(0.0);
         for (a, b) in z.iter().zip(table[0].iter()) {
             assert!((a - b).norm() < 1e-14);
         }
