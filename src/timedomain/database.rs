@@ -8,12 +8,12 @@
 //! 119.5 (the lock)} deg (below 60 deg the 60 deg coefficients are used:
 //! clamped), phi every 15 deg from 0 to 180, Mach 0, 0.5, 0.8,
 //! 0.95 (doublet lattice) and 1.2, 2.0, 3.0 (piston theory), k from 0 to
-//! 0.5 (9 values, b = half the inner chord: 0.5 is 950 Hz at 300 m/s),
-//! 6 lags. Measured on one point (8 x 4 boxes per plate, phi = 120 deg,
-//! Mach 0.5), the worst element's error of a fit with its own lags is
-//! 6 % with 2 lags, 1.1 % with 4 and 0.85 % with 6 over k <= 0.5; over
-//! k <= 1 it is 5 % with 4 lags and 2.7 % with 6: hence the range and the
-//! count. Linear interpolation in the fold angle costs 5 % on the flutter
+//! 0.5 (17 values, b = half the inner chord: 0.5 is 950 Hz at 300 m/s),
+//! 8 lags searched on the grid ([`optimize_lags`], neighbours at least
+//! [`LAG_RATIO_MIN`] apart), then a minimax refinement per element. Worst
+//! fit error over the default grid: 1.13 / 0.53 / 5.99 / 38.0 % at Mach 0
+//! / 0.5 / 0.8 / 0.95 (6 lags: 2.5 / 1.1 / 14 / 48 %; docs/timedomain.md,
+//! which also says why Mach 0.95 does not fit). Linear interpolation in the fold angle costs 5 % on the flutter
 //! speed midway at 30 deg spacing, 1.7 % at 15 deg, 0.8 % at 10 deg
 //! (docs/timedomain.md): hence 15 deg. Between Mach 0.95 and
 //! 1.2 the coefficients are interpolated linearly in Mach: the same bridge
@@ -60,7 +60,8 @@ use super::flutter_table::{FlutterTable, FlutterTableOptions, NO_FLUTTER};
 use super::minstate::{self, MinStateOptions, SharedLags};
 use super::rational::RationalAero;
 use super::rfa::{
-    fit_roger, fit_roger_grid, fit_roger_minimax, geometric_lags, optimize_lags, RfaError, RogerFit,
+    fit_roger, fit_roger_grid, fit_roger_minimax, geometric_lags, optimize_lags, RfaError,
+    RogerFit, LAG_RATIO_MIN,
 };
 use crate::aero::gaf::{self, AeroOptions};
 use crate::aero::{Mesh, MeshOptions};
@@ -125,7 +126,7 @@ impl DatabaseOptions {
                 0.4, 0.45, 0.5,
             ],
             lags: 8,
-            lag_evaluations: 200,
+            lag_evaluations: 300,
             minimax: 10,
             form: FitForm::Roger,
             flutter: Some(FlutterTableOptions::default()),
@@ -366,6 +367,11 @@ pub fn shape_hash(p: &Params, o: &DatabaseOptions) -> u64 {
     if o.lag_evaluations != 0 || o.minimax != 0 {
         put(o.lag_evaluations as f64);
         put(o.minimax as f64);
+        // The search's revision: since c183f48 the searched lags are kept
+        // LAG_RATIO_MIN apart and the search restarts once, so that a
+        // cached database of the earlier search is not taken for this one.
+        put(LAG_RATIO_MIN);
+        put(2.0);
     }
     for v in [
         o.lags as f64,

@@ -376,8 +376,39 @@ pub fn group_errors(
         .collect()
 }
 
+/// The smallest ratio between neighbouring lags that [`optimize_lags`]
+/// lets through. Without it the search of c183f48 put four of eight lags
+/// within 0.6 % of each other (0.4929 to 0.4959): near-parallel basis
+/// columns with large cancelling coefficients. The fit at the tabulated k
+/// was fine, but the flutter table's state matrices then had nearly
+/// repeated lag roots with large couplings; their Schur iteration did not
+/// converge at some points, which the table counts as flutter (42 to 127
+/// m/s at phi 75 to 180 deg against 575 to 1733 m/s before). Of the
+/// ratios tried on the default grid (1.05, 1.1, 1.25, 1.5:
+/// docs/timedomain.md) 1.05 fits best and keeps the flutter speeds of
+/// the 6-lag database.
+pub const LAG_RATIO_MIN: f64 = 1.05;
+
+/// `lags` (ascending) moved so that neighbours are at least
+/// [`LAG_RATIO_MIN`] apart and all lie within `[lo, hi]` (when
+/// `hi / lo` leaves room): pushed up from the bottom, then down from the
+/// top.
+pub fn separate_lags(lags: &mut [f64], lo: f64, hi: f64) {
+    let n = lags.len();
+    let r = LAG_RATIO_MIN;
+    for i in 0..n {
+        let floor = if i == 0 { lo } else { lags[i - 1] * r };
+        lags[i] = lags[i].max(floor);
+    }
+    for i in (0..n).rev() {
+        let ceil = if i + 1 == n { hi } else { lags[i + 1] / r };
+        lags[i] = lags[i].min(ceil);
+    }
+}
+
 /// Lag roots shared by groups of tables (the Mach numbers of a grid),
-/// optimized from `start`: Nelder-Mead on ln β, within `bounds`, for
+/// optimized from `start`: Nelder-Mead on ln β, within `bounds` and with
+/// neighbours at least [`LAG_RATIO_MIN`] apart ([`separate_lags`]), for
 /// `evaluations` evaluations of the objective Σ_groups ln(worst fit error
 /// of the group), so that every group's worst element counts, relatively,
 /// not only the hardest group's. Returns the lags (ascending) and the
@@ -395,69 +426,95 @@ pub fn optimize_lags(
     let to_lags = |x: &[f64]| -> Vec<f64> {
         let mut l: Vec<f64> = x.iter().map(|v| v.clamp(lo, hi).exp()).collect();
         l.sort_by(|a, b| a.total_cmp(b));
+        separate_lags(&mut l, bounds.0, bounds.1);
         l
     };
     let count = std::cell::Cell::new(0usize);
     let objective = |x: &[f64]| -> Result<f64, RfaError> {
         count.set(count.get() + 1);
-        // Outside the bounds: the clamped point's value, plus a penalty
-        // that leads back inside.
-        let out: f64 = x
+        // Outside the bounds or with lags too close: the value at the
+        // moved lags, plus a penalty (the distance moved in ln β) that
+        // leads back.
+        let lags = to_lags(x);
+        let mut sorted = x.to_vec();
+        sorted.sort_by(|a, b| a.total_cmp(b));
+        let out: f64 = sorted
             .iter()
-            .map(|v| (lo - v).max(0.0) + (v - hi).max(0.0))
+            .zip(&lags)
+            .map(|(v, l)| (v - l.ln()).abs())
             .sum();
-        let e = group_errors(ks, groups, &to_lags(x))?;
+        let e = group_errors(ks, groups, &lags)?;
         Ok(e.iter().map(|v| v.max(1e-12).ln()).sum::<f64>() + 10.0 * out)
     };
-    let x0: Vec<f64> = start.iter().map(|b| b.ln().clamp(lo, hi)).collect();
-    let mut simplex: Vec<(Vec<f64>, f64)> = vec![(x0.clone(), objective(&x0)?)];
-    for i in 0..n {
-        let mut x = x0.clone();
-        // Step towards the middle of the range in ln β.
-        x[i] += if x[i] < 0.5 * (lo + hi) { 0.3 } else { -0.3 };
-        let v = objective(&x)?;
-        simplex.push((x, v));
-    }
-    while count.get() + 2 <= evaluations && n > 0 {
-        simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
-        let centroid: Vec<f64> = (0..n)
-            .map(|i| simplex[..n].iter().map(|p| p.0[i]).sum::<f64>() / n as f64)
-            .collect();
-        let worst = simplex[n].0.clone();
-        let along = |t: f64| -> Vec<f64> {
-            (0..n)
-                .map(|i| centroid[i] + t * (worst[i] - centroid[i]))
-                .collect()
-        };
-        let xr = along(-1.0);
-        let fr = objective(&xr)?;
-        if fr < simplex[0].1 {
-            let xe = along(-2.0);
-            let fe = objective(&xe)?;
-            simplex[n] = if fe < fr { (xe, fe) } else { (xr, fr) };
-        } else if fr < simplex[n - 1].1 {
-            simplex[n] = (xr, fr);
-        } else {
-            let xc = along(0.5);
-            let fc = objective(&xc)?;
-            if fc < simplex[n].1 {
-                simplex[n] = (xc, fc);
-            } else {
-                // Shrink towards the best point.
-                let best = simplex[0].0.clone();
-                for p in simplex.iter_mut().skip(1) {
-                    for i in 0..n {
-                        p.0[i] = best[i] + 0.5 * (p.0[i] - best[i]);
-                    }
-                    p.1 = objective(&p.0)?;
-                }
-            }
+    // Two rounds, each half of the evaluations: Nelder-Mead stalls on a
+    // collapsed simplex, so the second starts a fresh one (half the steps)
+    // at the first one's best point.
+    let mut best: Vec<f64> = start.iter().map(|b| b.ln().clamp(lo, hi)).collect();
+    let mut simplex: Vec<(Vec<f64>, f64)> = Vec::new();
+    for (round, step) in [(1, 0.3), (2, 0.15)] {
+        let budget = evaluations * round / 2;
+        let x0 = best.clone();
+        simplex = vec![(x0.clone(), objective(&x0)?)];
+        for i in 0..n {
+            let mut x = x0.clone();
+            // Step towards the middle of the range in ln β.
+            x[i] += if x[i] < 0.5 * (lo + hi) { step } else { -step };
+            let v = objective(&x)?;
+            simplex.push((x, v));
         }
+        while count.get() + 2 <= budget && n > 0 {
+            nelder_mead_step(&mut simplex, &objective)?;
+        }
+        simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
+        best = simplex[0].0.clone();
     }
     simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
     let lags = to_lags(&simplex[0].0);
     let errors = group_errors(ks, groups, &lags)?;
     Ok((lags, errors))
+}
+
+/// One Nelder-Mead step on `simplex` (n + 1 points with their values):
+/// reflection, expansion, contraction or shrinking towards the best.
+fn nelder_mead_step<F>(simplex: &mut [(Vec<f64>, f64)], objective: &F) -> Result<(), RfaError>
+where
+    F: Fn(&[f64]) -> Result<f64, RfaError>,
+{
+    let n = simplex.len() - 1;
+    simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
+    let centroid: Vec<f64> = (0..n)
+        .map(|i| simplex[..n].iter().map(|p| p.0[i]).sum::<f64>() / n as f64)
+        .collect();
+    let worst = simplex[n].0.clone();
+    let along = |t: f64| -> Vec<f64> {
+        (0..n)
+            .map(|i| centroid[i] + t * (worst[i] - centroid[i]))
+            .collect()
+    };
+    let xr = along(-1.0);
+    let fr = objective(&xr)?;
+    if fr < simplex[0].1 {
+        let xe = along(-2.0);
+        let fe = objective(&xe)?;
+        simplex[n] = if fe < fr { (xe, fe) } else { (xr, fr) };
+    } else if fr < simplex[n - 1].1 {
+        simplex[n] = (xr, fr);
+    } else {
+        let xc = along(0.5);
+        let fc = objective(&xc)?;
+        if fc < simplex[n].1 {
+            simplex[n] = (xc, fc);
+        } else {
+            let best = simplex[0].0.clone();
+            for p in simplex.iter_mut().skip(1) {
+                for (x, b) in p.0.iter_mut().zip(&best) {
+                    *x = b + 0.5 * (*x - b);
+                }
+                p.1 = objective(&p.0)?;
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Linear interpolation of Roger coefficients between fits with the same
@@ -543,6 +600,20 @@ mod tests {
         for (f, l) in found.iter().zip(&lags) {
             assert!((f - l).abs() < 1e-3 * l, "{found:?}");
         }
+    }
+
+    #[test]
+    fn separated_lags_keep_the_ratio_and_the_bounds() {
+        let mut l = [0.01, 0.4929, 0.4930, 0.4950, 0.4959];
+        separate_lags(&mut l, 0.005, 0.5);
+        for w in l.windows(2) {
+            assert!(w[1] >= LAG_RATIO_MIN * w[0] * (1.0 - 1e-12), "{l:?}");
+        }
+        assert!(l[0] >= 0.005 && l[4] <= 0.5, "{l:?}");
+        // Lags already apart stay where they are.
+        let mut m = [0.02, 0.1, 0.4];
+        separate_lags(&mut m, 0.005, 0.5);
+        assert_eq!(m, [0.02, 0.1, 0.4]);
     }
 
     #[test]
