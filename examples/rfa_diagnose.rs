@@ -30,7 +30,9 @@
 
 use foldingwing::model::params::Params;
 use foldingwing::structure::WingStructure;
-use foldingwing::timedomain::database::{point_tables, Database, DatabaseOptions, PointTables};
+use foldingwing::timedomain::database::{
+    point_tables, shape_hash, Database, DatabaseOptions, PointTables,
+};
 use foldingwing::timedomain::flutter_table::{
     flutter_speed_rational, project, without_idle_lags, FlutterTableOptions,
 };
@@ -98,11 +100,17 @@ fn main() -> Result<(), String> {
         mach: db.mach.clone(),
         ..DatabaseOptions::for_params(&p)
     };
+    let default = DatabaseOptions::for_params(&p);
     println!(
-        "{} lag states, lags {:.4?}, k = {:?}",
+        "{} lag states, lags {:.4?}, k = {:?}; {} the default database of this build",
         db.lag_states(),
         db.lags,
-        db.k
+        db.k,
+        if db.hash == shape_hash(&p, &default) {
+            "is"
+        } else {
+            "is not"
+        }
     );
     match arg(1)?.as_str() {
         "flutter" => flutter(&db, &p, &o, num(3)?),

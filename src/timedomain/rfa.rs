@@ -380,10 +380,10 @@ pub fn group_errors(
 /// lets through. Without it the search of c183f48 put four of eight lags
 /// within 0.6 % of each other (0.4929 to 0.4959): near-parallel basis
 /// columns with large cancelling coefficients. The fit at the tabulated k
-/// was fine, but the flutter table's state matrices then had nearly
-/// repeated lag roots with large couplings; their Schur iteration did not
-/// converge at some points, which the table counts as flutter (42 to 127
-/// m/s at phi 75 to 180 deg against 575 to 1733 m/s before). Of the
+/// was fine, but the flutter table printed 42 to 127 m/s at phi 75 to
+/// 180 deg against 575 to 1733 m/s before: with nearly repeated lag roots
+/// and large couplings the balanced Schur form failed to converge at some
+/// points (seen at Mach 0.95), which the table counts as flutter. Of the
 /// ratios tried on the default grid (1.05, 1.1, 1.25, 1.5:
 /// docs/timedomain.md) 1.05 fits best and keeps the flutter speeds of
 /// the 6-lag database.
