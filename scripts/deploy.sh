@@ -13,7 +13,7 @@ cd "$REPO"
 echo "==> building the FMU's shared library and the CLI (release)"
 cargo build --release --lib --bin foldwing
 
-echo "==> aerodynamic database build/resources/aero.db (minutes: about 9 CPU-minutes, docs/timedomain.md)"
+echo "==> aerodynamic database build/resources/aero.db (a few minutes, docs/timedomain.md)"
 "$TARGET_DIR/release/foldwing" database --out build/resources/aero.db
 
 echo "==> packaging build/FoldingWing.fmu"

@@ -8,12 +8,14 @@
 //! 119.5 (the lock)} deg (below 60 deg the 60 deg coefficients are used:
 //! clamped), phi every 15 deg from 0 to 180, Mach 0, 0.5, 0.8,
 //! 0.95 (doublet lattice) and 1.2, 2.0, 3.0 (piston theory), k from 0 to
-//! 0.5 (17 values, b = half the inner chord: 0.5 is 950 Hz at 300 m/s),
-//! 8 lags searched on the grid ([`optimize_lags`], neighbours at least
-//! [`LAG_RATIO_MIN`] apart), then a minimax refinement per element. Worst
-//! fit error over the default grid: 1.13 / 0.53 / 5.99 / 38.0 % at Mach 0
-//! / 0.5 / 0.8 / 0.95 (6 lags: 2.5 / 1.1 / 14 / 48 %; docs/timedomain.md,
-//! which also says why Mach 0.95 does not fit). Linear interpolation in the fold angle costs 5 % on the flutter
+//! 0.5 (9 values, b = half the inner chord: 0.5 is 950 Hz at 300 m/s),
+//! 6 lags spread geometrically ([`fit_roger_grid`]): worst fit error
+//! 8.2 / 4.5 / 40 / 49 % at Mach 0 / 0.5 / 0.8 / 0.95. The searched fit
+//! (8 lags over [`SEARCHED_K`], [`optimize_lags`] with neighbours at least
+//! [`LAG_RATIO_MIN`] apart, a minimax refinement per element) gives 1.13 /
+//! 0.53 / 5.99 / 38.0 % but is not the default: with it the FMU's
+//! out-of-plane state went non-finite in a hardening test
+//! (docs/timedomain.md, which also says why Mach 0.95 does not fit). Linear interpolation in the fold angle costs 5 % on the flutter
 //! speed midway at 30 deg spacing, 1.7 % at 15 deg, 0.8 % at 10 deg
 //! (docs/timedomain.md): hence 15 deg. Between Mach 0.95 and
 //! 1.2 the coefficients are interpolated linearly in Mach: the same bridge
@@ -75,6 +77,13 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex, OnceLock};
 
+/// The 17 reduced frequencies of the searched 8-lag fit
+/// (docs/timedomain.md, "Fit error").
+pub const SEARCHED_K: [f64; 17] = [
+    0.0, 0.01, 0.02, 0.035, 0.05, 0.075, 0.1, 0.125, 0.15, 0.175, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45,
+    0.5,
+];
+
 /// Version of the binary format; bump it when the layout or the meaning of
 /// the content changes.
 pub const FORMAT_VERSION: u32 = 3;
@@ -121,13 +130,16 @@ impl DatabaseOptions {
             theta1: vec![60.0 * deg, 90.0 * deg, p.lock_theta1],
             phi: (0..=12).map(|i| 15.0 * i as f64 * deg).collect(),
             mach: vec![0.0, 0.5, 0.8, 0.95, 1.2, 2.0, 3.0],
-            k: vec![
-                0.0, 0.01, 0.02, 0.035, 0.05, 0.075, 0.1, 0.125, 0.15, 0.175, 0.2, 0.25, 0.3, 0.35,
-                0.4, 0.45, 0.5,
-            ],
-            lags: 8,
-            lag_evaluations: 300,
-            minimax: 10,
+            // The 6-lag fit of earlier versions: the 8-lag searched fit
+            // (`--lags 8 --lag-evaluations 300 --minimax 10 --k` with
+            // SEARCHED_K) fits much better but made the FMU's out-of-plane
+            // state non-finite in tests/threads.rs's aeroelastic case
+            // (docs/timedomain.md): not the default until that is
+            // understood.
+            k: vec![0.0, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5],
+            lags: 6,
+            lag_evaluations: 0,
+            minimax: 0,
             form: FitForm::Roger,
             flutter: Some(FlutterTableOptions::default()),
             mesh: MeshOptions::default(),
