@@ -9,11 +9,13 @@
 //! clamped), phi every 15 deg from 0 to 180, Mach 0, 0.5, 0.8,
 //! 0.95 (doublet lattice) and 1.2, 2.0, 3.0 (piston theory), k from 0 to
 //! 0.5 (9 values, b = half the inner chord: 0.5 is 950 Hz at 300 m/s),
-//! 6 lags. Measured on one point (8 x 4 boxes per plate, phi = 120 deg,
-//! Mach 0.5), the worst element's error of a fit with its own lags is
-//! 6 % with 2 lags, 1.1 % with 4 and 0.85 % with 6 over k <= 0.5; over
-//! k <= 1 it is 5 % with 4 lags and 2.7 % with 6: hence the range and the
-//! count. Linear interpolation in the fold angle costs 5 % on the flutter
+//! 6 lags spread geometrically ([`fit_roger_grid`]): worst fit error
+//! 8.2 / 4.5 / 40 / 49 % at Mach 0 / 0.5 / 0.8 / 0.95. The searched fit
+//! (8 lags over [`SEARCHED_K`], [`optimize_lags`] with neighbours at least
+//! [`LAG_RATIO_MIN`] apart, a minimax refinement per element) gives 1.13 /
+//! 0.53 / 5.99 / 38.0 % but is not the default: with it the FMU's
+//! out-of-plane state went non-finite in a hardening test
+//! (docs/timedomain.md, which also says why Mach 0.95 does not fit). Linear interpolation in the fold angle costs 5 % on the flutter
 //! speed midway at 30 deg spacing, 1.7 % at 15 deg, 0.8 % at 10 deg
 //! (docs/timedomain.md): hence 15 deg. Between Mach 0.95 and
 //! 1.2 the coefficients are interpolated linearly in Mach: the same bridge
@@ -59,7 +61,10 @@
 use super::flutter_table::{FlutterTable, FlutterTableOptions, NO_FLUTTER};
 use super::minstate::{self, MinStateOptions, SharedLags};
 use super::rational::RationalAero;
-use super::rfa::{fit_roger, fit_roger_grid, RfaError, RogerFit};
+use super::rfa::{
+    fit_roger, fit_roger_grid, fit_roger_minimax, geometric_lags, optimize_lags, RfaError,
+    RogerFit, LAG_RATIO_MIN,
+};
 use crate::aero::gaf::{self, AeroOptions};
 use crate::aero::{Mesh, MeshOptions};
 use crate::flutter::wing::modes_at_boxes;
@@ -71,6 +76,13 @@ use rayon::prelude::*;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex, OnceLock};
+
+/// The 17 reduced frequencies of the searched 8-lag fit
+/// (docs/timedomain.md, "Fit error").
+pub const SEARCHED_K: [f64; 17] = [
+    0.0, 0.01, 0.02, 0.035, 0.05, 0.075, 0.1, 0.125, 0.15, 0.175, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45,
+    0.5,
+];
 
 /// Version of the binary format; bump it when the layout or the meaning of
 /// the content changes.
@@ -92,6 +104,14 @@ pub struct DatabaseOptions {
     pub k: Vec<f64>,
     /// Number of lag roots shared by the grid (Roger's form).
     pub lags: usize,
+    /// Evaluations of the Nelder-Mead search of the shared lags
+    /// ([`optimize_lags`]); 0: the older search of a geometric spread's two
+    /// ends ([`fit_roger_grid`]).
+    pub lag_evaluations: usize,
+    /// Lawson iterations per element refining each grid point's least
+    /// squares towards the minimax fit ([`fit_roger_minimax`]); 0: least
+    /// squares.
+    pub minimax: usize,
     /// The form of the fit.
     pub form: FitForm,
     /// The flutter boundary table built with the database (None: none).
@@ -110,8 +130,16 @@ impl DatabaseOptions {
             theta1: vec![60.0 * deg, 90.0 * deg, p.lock_theta1],
             phi: (0..=12).map(|i| 15.0 * i as f64 * deg).collect(),
             mach: vec![0.0, 0.5, 0.8, 0.95, 1.2, 2.0, 3.0],
+            // The 6-lag fit of earlier versions: the 8-lag searched fit
+            // (`--lags 8 --lag-evaluations 300 --minimax 10 --k` with
+            // SEARCHED_K) fits much better but made the FMU's out-of-plane
+            // state non-finite in tests/threads.rs's aeroelastic case
+            // (docs/timedomain.md): not the default until that is
+            // understood.
             k: vec![0.0, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5],
             lags: 6,
+            lag_evaluations: 0,
+            minimax: 0,
             form: FitForm::Roger,
             flutter: Some(FlutterTableOptions::default()),
             mesh: MeshOptions::default(),
@@ -346,6 +374,17 @@ pub fn shape_hash(p: &Params, o: &DatabaseOptions) -> u64 {
             }
         }
     }
+    // (Hashed only when set, so that the tables' hash, which zeroes them,
+    // is that of the versions before them.)
+    if o.lag_evaluations != 0 || o.minimax != 0 {
+        put(o.lag_evaluations as f64);
+        put(o.minimax as f64);
+        // The search's revision: since c183f48 the searched lags are kept
+        // LAG_RATIO_MIN apart and the search restarts once, so that a
+        // cached database of the earlier search is not taken for this one.
+        put(LAG_RATIO_MIN);
+        put(2.0);
+    }
     for v in [
         o.lags as f64,
         o.mesh.strips as f64,
@@ -579,12 +618,13 @@ fn roger_point(
     table: &[DMatrix<Complex64>],
     lags: &[f64],
     piston: bool,
+    minimax: usize,
 ) -> Result<([DMatrix<f64>; 3], DMatrix<f64>), RfaError> {
     let (n, m) = table[0].shape();
     let fit = if piston {
         fit_roger(ks, table, &[])?
     } else {
-        fit_roger(ks, table, lags)?
+        fit_roger_minimax(ks, table, lags, minimax)?
     };
     let mut d = DMatrix::zeros(n, lags.len() * m);
     if !piston {
@@ -699,6 +739,8 @@ impl Database {
             p,
             &DatabaseOptions {
                 lags: 0,
+                lag_evaluations: 0,
+                minimax: 0,
                 form: FitForm::Roger,
                 flutter: None,
                 ..o.clone()
@@ -738,25 +780,14 @@ impl Database {
             ));
         }
         progress("aerodynamic database: fitting Roger's form with shared lags");
-        let sub: Vec<Vec<DMatrix<Complex64>>> = cells
-            .iter()
-            .zip(tables)
-            .filter(|((_, _, m), _)| !piston(*m))
-            .map(|(_, t)| t.q.clone())
-            .collect();
-        let lags = if sub.is_empty() {
-            super::rfa::geometric_lags(0.1, 1.0, o.lags)
-        } else {
-            let (fits, _) = fit_roger_grid(&o.k, &sub, o.lags)?;
-            fits[0].lags.clone()
-        };
+        let lags = Database::shared_lags(o, &cells, tables, progress)?;
         let (roots, e) = roger_form(&lags, n);
         let points: Vec<GridPoint> = cells
             .par_iter()
             .zip(tables)
             .map(|(&(_, _, m), t)| {
-                let (a, d) = roger_point(&o.k, &t.q, &lags, piston(m))?;
-                let (out_a, out_d) = roger_point(&o.k, &t.outputs, &lags, piston(m))?;
+                let (a, d) = roger_point(&o.k, &t.q, &lags, piston(m), o.minimax)?;
+                let (out_a, out_d) = roger_point(&o.k, &t.outputs, &lags, piston(m), o.minimax)?;
                 let mut pt = GridPoint {
                     a,
                     d,
@@ -794,6 +825,72 @@ impl Database {
         })
     }
 
+    /// Roger's lags shared by the doublet-lattice points of the grid: the
+    /// Nelder-Mead search of [`optimize_lags`] over the Mach numbers as
+    /// groups (every Mach number's worst element counts), within
+    /// [k_1 / 2, k_max] (lags beyond the fitted range saturate there and
+    /// left the high-frequency modes undamped at low speed: spurious
+    /// flutter at 30 m/s), from the geometric spread of [`fit_roger_grid`]
+    /// (that spread alone with `lag_evaluations` = 0).
+    fn shared_lags(
+        o: &DatabaseOptions,
+        cells: &[(f64, f64, f64)],
+        tables: &[PointTables],
+        progress: &mut dyn FnMut(&str),
+    ) -> Result<Vec<f64>, DatabaseError> {
+        let piston = |m: f64| m >= crate::aero::piston::MACH_MIN;
+        let dlm: Vec<f64> = o.mach.iter().copied().filter(|&m| !piston(m)).collect();
+        if dlm.is_empty() || o.lags == 0 {
+            return Ok(geometric_lags(0.1, 1.0, o.lags));
+        }
+        let sub: Vec<Vec<DMatrix<Complex64>>> = cells
+            .iter()
+            .zip(tables)
+            .filter(|((_, _, m), _)| !piston(*m))
+            .map(|(_, t)| t.q.clone())
+            .collect();
+        let (fits, _) = fit_roger_grid(&o.k, &sub, o.lags)?;
+        let start = fits[0].lags.clone();
+        if o.lag_evaluations == 0 {
+            return Ok(start);
+        }
+        let groups: Vec<Vec<&[DMatrix<Complex64>]>> = dlm
+            .iter()
+            .map(|&mach| {
+                cells
+                    .iter()
+                    .zip(tables)
+                    .filter(|((_, _, m), _)| *m == mach)
+                    .map(|(_, t)| t.q.as_slice())
+                    .collect()
+            })
+            .collect();
+        let k_max = o.k.iter().copied().fold(0.0, f64::max);
+        let k_min =
+            o.k.iter()
+                .copied()
+                .filter(|&k| k > 0.0)
+                .fold(k_max, f64::min);
+        let bounds = (0.5 * k_min, k_max);
+        progress(&format!(
+            "aerodynamic database: searching {} lags shared by {} Mach numbers ({} evaluations)",
+            o.lags,
+            dlm.len(),
+            o.lag_evaluations
+        ));
+        let (lags, errors) = optimize_lags(&o.k, &groups, &start, bounds, o.lag_evaluations)?;
+        let line: Vec<String> = dlm
+            .iter()
+            .zip(&errors)
+            .map(|(m, e)| format!("M {m}: {:.2} %", 100.0 * e))
+            .collect();
+        progress(&format!(
+            "aerodynamic database: lags {lags:.4?}, worst least-squares fit error {}",
+            line.join(", ")
+        ));
+        Ok(lags)
+    }
+
     /// The minimum-state form: R and E fitted once on Q_hh of every
     /// doublet-lattice point, then D (and A1, A2) per point for Q_hh and
     /// the output rows; piston-theory points get A0 + A1 p (D = 0).
@@ -827,8 +924,9 @@ impl Database {
             .zip(tables)
             .map(|(&(_, _, m), t)| {
                 let (a, d, out_a, out_d) = if piston(m) || nl == 0 {
-                    let q = roger_point(&o.k, &t.q, &[], true).expect("k = 0 is tabulated");
-                    let y = roger_point(&o.k, &t.outputs, &[], true).expect("k = 0 is tabulated");
+                    let q = roger_point(&o.k, &t.q, &[], true, 0).expect("k = 0 is tabulated");
+                    let y =
+                        roger_point(&o.k, &t.outputs, &[], true, 0).expect("k = 0 is tabulated");
                     (
                         q.0,
                         DMatrix::zeros(n, nl),
@@ -1362,7 +1460,7 @@ mod tests {
         assert_eq!(pt.out_d.norm(), 0.0);
         assert!(pt.fit_error < 1e-8, "{}", pt.fit_error);
         assert!(pt.output_fit_error < 1e-8, "{}", pt.output_fit_error);
-        assert_eq!(db.lags.len(), 6);
+        assert_eq!(db.lags.len(), small().1.lags);
     }
 
     /// Coordinates of the rigid rotation of the whole wing whose z at the
