@@ -8,10 +8,12 @@
 //! ```
 //!
 //! Cases (each in a fresh instance, V = 250 m/s, rho = 1.1 kg/m3,
-//! alpha = 0.02 rad, a = 340.29 m/s; four outputs read every step as a
+//! alpha = 0.02 rad, a = 340.29 m/s; five outputs read every step as a
 //! 6-DOF coupling would):
-//! - deployed, constant inputs (the deployment and the first 1 ms steps,
-//!   with the one exponential for that step size, are not timed);
+//! - deployed, constant inputs (the deployment and the first 0.6 s of 1 ms
+//!   steps are not timed: they hold the one-time costs, the exponential
+//!   for that step size and, after `MODAL_AFTER` steps with the same
+//!   schedule, the modal decomposition);
 //! - deployed, V and rho changed at every step;
 //! - during the deployment (0 to 0.2 s).
 //!
@@ -22,10 +24,12 @@
 //!
 //! Each is timed with the out-of-plane aeroelastic model and without it
 //! (`aeroelastic.enabled = false`, the deployment core alone: the baseline,
-//! measured in the same run). Accuracy: the same run at 0.1 ms steps is
-//! the reference; for the deployment it measures the error of freezing the
-//! configuration at each step's midpoint, for changing inputs that of
-//! holding them over 1 ms instead of 0.1 ms.
+//! measured in the same run). Accuracy: the same run at 0.1 ms steps, exact
+//! schedule, is the reference, with the inputs of the 1 ms communication
+//! points held over their ten steps (the FMI semantics of the 1 ms run):
+//! for constant and changing inputs it measures the schedule tolerance's
+//! error (and rounding), for the deployment the error of freezing the
+//! configuration at each step's midpoint.
 
 use foldingwing::fmi::{Fmi2Model, InstantiateContext, NullLogger};
 use foldingwing::fmu_model::variables::vr;
@@ -39,6 +43,8 @@ use std::sync::Arc;
 use std::time::Instant;
 
 const H: f64 = 1e-3;
+/// Untimed 1 ms steps before the constant-input case (> MODAL_AFTER).
+const WARM: f64 = 0.6;
 const OUTPUTS: [&str; 5] = [
     "alpha1",
     "tip.deflection",
@@ -80,7 +86,11 @@ fn instance<'a>(
 }
 
 /// Runs `case` for `span` s of simulated time at step `h`; returns the
-/// wall time of the timed part and the outputs every `every` s.
+/// wall time of the timed part and the outputs every 10 ms. `dense`: the
+/// reference, kept on the dense exponential step (V moves by one part in
+/// 2^52 every step, within a schedule tolerance of 1e-12: the step is
+/// reused but never repeats exactly, so it never turns modal), an
+/// independent check of the modal step.
 fn run(
     fmu: &Fmu,
     case: Case,
@@ -88,7 +98,9 @@ fn run(
     tolerance: f64,
     h: f64,
     span: f64,
-) -> Result<(f64, Vec<Vec<f64>>), Error> {
+    dense: bool,
+) -> Result<(Times, Vec<Vec<f64>>), Error> {
+    let tolerance = if dense { 1e-12 } else { tolerance };
     let w = instance(fmu, "bench", aeroelastic, tolerance)?;
     let vrs: Vec<u32> = OUTPUTS
         .iter()
@@ -97,15 +109,23 @@ fn run(
     let vr_in = [fmu.value_reference("V")?, fmu.value_reference("rho")?];
     let mut t = 0.0;
     if case != Case::Deploying {
-        // Deploy first (not timed), in 5 ms steps, the last 5 ms in steps
-        // of h: the one exponential for the new step size (about 50 ms,
-        // once per simulation) is not part of the per-step cost.
+        // Deploy first (not timed), in 5 ms steps, then steps of h: the
+        // exponential for the new step size (once per simulation) and,
+        // with constant inputs, the switch to the modal step after
+        // MODAL_AFTER steps (once) are not part of the per-step cost.
         while t < 0.195 - 1e-9 {
             w.do_step(t, 5e-3)?;
             t += 5e-3;
         }
-        let warm = (5e-3 / h).round() as usize;
+        let span = if case == Case::Constant { WARM } else { 5e-3 };
+        let warm = (span / h).round() as usize;
         for i in 0..warm {
+            if dense {
+                w.set_real(
+                    &vr_in[..1],
+                    &[250.0 * (1.0 + f64::EPSILON * (i % 2) as f64)],
+                )?;
+            }
             w.do_step(t, h)?;
             t = 0.195 + (i + 1) as f64 * h;
         }
@@ -115,11 +135,20 @@ fn run(
     let per = (H / h).round() as usize;
     let mut out = vec![0.0; OUTPUTS.len()];
     let mut samples = Vec::new();
-    let start = Instant::now();
+    let (start, cpu0) = (Instant::now(), cpu_seconds());
     for i in 0..steps {
-        if case == Case::Varying {
-            let (v, rho) = inputs(t - t0);
+        if case == Case::Varying && i % per == 0 {
+            // At the 1 ms communication points, held in between.
+            let (v, rho) = inputs((i / per) as f64 * H);
             w.set_real(&vr_in, &[v, rho])?;
+        }
+        if dense {
+            let v = if case == Case::Varying {
+                inputs((i / per) as f64 * H).0
+            } else {
+                250.0
+            };
+            w.set_real(&vr_in[..1], &[v * (1.0 + f64::EPSILON * (i % 2) as f64)])?;
         }
         w.do_step(t, h)?;
         t = t0 + (i + 1) as f64 * h;
@@ -128,7 +157,7 @@ fn run(
             samples.push(out.clone());
         }
     }
-    Ok((start.elapsed().as_secs_f64(), samples))
+    Ok((Times::since(start, cpu0), samples))
 }
 
 /// Per output: the largest difference over the samples divided by the
@@ -145,6 +174,31 @@ fn rel_errors(a: &[Vec<f64>], b: &[Vec<f64>]) -> Vec<f64> {
         .collect()
 }
 
+/// CPU time of this thread, s (/proc/thread-self/schedstat: on-CPU ns):
+/// on a shared machine the wall time also counts the waits for a core.
+fn cpu_seconds() -> f64 {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next()?.parse::<f64>().ok())
+        .map_or(f64::NAN, |ns| ns * 1e-9)
+}
+
+/// Wall and CPU time of a timed part, s.
+#[derive(Clone, Copy)]
+struct Times {
+    wall: f64,
+    cpu: f64,
+}
+
+impl Times {
+    fn since(start: Instant, cpu0: f64) -> Times {
+        Times {
+            wall: start.elapsed().as_secs_f64(),
+            cpu: cpu_seconds() - cpu0,
+        }
+    }
+}
+
 fn rss_kb() -> f64 {
     std::fs::read_to_string("/proc/self/statm")
         .ok()
@@ -157,8 +211,8 @@ fn rss_kb() -> f64 {
         * 4.0
 }
 
-/// The cases in-process with the model `mdl`: simulated / wall time.
-fn in_process(mdl: &Arc<OutOfPlaneModel>, case: Case, span: f64) -> f64 {
+/// The cases in-process with the model `mdl`: the times.
+fn in_process(mdl: &Arc<OutOfPlaneModel>, case: Case, span: f64) -> Times {
     let mut m = FoldingWing::instantiate(&InstantiateContext::default())
         .unwrap()
         .with_model(mdl.clone());
@@ -169,23 +223,24 @@ fn in_process(mdl: &Arc<OutOfPlaneModel>, case: Case, span: f64) -> f64 {
     m.exit_initialization(&mut NullLogger).unwrap();
     let mut t = 0.0;
     if case != Case::Deploying {
-        // As in `run`: the last 5 ms of the deployment in 1 ms steps.
+        // As in `run`.
         while t < 0.195 - 1e-9 {
             m.do_step(t, 5e-3, &mut NullLogger).unwrap();
             t += 5e-3;
         }
-        for i in 0..5 {
+        let warm = if case == Case::Constant { WARM } else { 5e-3 };
+        for i in 0..(warm / H).round() as usize {
             m.do_step(t, H, &mut NullLogger).unwrap();
             t = 0.195 + (i + 1) as f64 * H;
         }
     }
     let t0 = t;
     let steps = (span / H).round() as usize;
-    let start = Instant::now();
+    let (start, cpu0) = (Instant::now(), cpu_seconds());
     let mut sink = 0.0;
     for i in 0..steps {
         if case == Case::Varying {
-            let (v, rho) = inputs(t - t0);
+            let (v, rho) = inputs(i as f64 * H);
             m.set_real(vr::V, v);
             m.set_real(vr::RHO, rho);
         }
@@ -202,13 +257,15 @@ fn in_process(mdl: &Arc<OutOfPlaneModel>, case: Case, span: f64) -> f64 {
         }
     }
     assert!(sink.is_finite());
-    span / start.elapsed().as_secs_f64()
+    Times::since(start, cpu0)
 }
 
 fn main() -> Result<(), Error> {
     let args: Vec<String> = std::env::args().collect();
     let path = args.get(1).map_or("build/FoldingWing.fmu", |s| s.as_str());
-    let span: f64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1.0);
+    // The constant-input case runs this long (the others 0.2 s): a
+    // baseline step takes about 1.5 us, and the CPU clock ticks in ms.
+    let span: f64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(30.0);
     let fmu = Fmu::load(path)?;
     {
         let w = instance(&fmu, "probe", true, 0.0)?;
@@ -233,19 +290,34 @@ fn main() -> Result<(), Error> {
         );
     }
     // Memory per instance: RSS growth over 8 instances, each stepped once
-    // deployed with changing inputs (its caches filled).
+    // (the dense step and the output maps cached), then deployed and past
+    // the switch to the modal step.
     let before = rss_kb();
     let many: Vec<Instance> = (0..8)
         .map(|i| instance(&fmu, &format!("m{i}"), true, 0.0))
         .collect::<Result<_, _>>()?;
     for w in &many {
         w.do_step(0.0, H)?;
+        let _ = w.get("aero.lift")?;
     }
-    let per_instance = (rss_kb() - before) / 8.0;
+    let dense = (rss_kb() - before) / 8.0;
+    for w in &many {
+        let mut t = H;
+        while t < 0.2 {
+            w.do_step(t, 5e-3)?;
+            t += 5e-3;
+        }
+        for _ in 0..(WARM / H) as usize {
+            w.do_step(t, H)?;
+            t += H;
+        }
+        let _ = w.get("aero.lift")?;
+    }
+    let modal = (rss_kb() - before) / 8.0;
     drop(many);
-    println!("memory: {per_instance:.0} kB per instance (RSS growth over 8 stepped instances; the database is shared)");
+    println!("memory: {dense:.0} kB per instance stepped once, {modal:.0} kB after the modal switch (RSS growth over 8 instances; the database is shared)");
     println!();
-    println!("| case | simulated / wall, aeroelastic | baseline (deployment core alone) | ratio | difference to 0.1 ms steps (largest over the samples / largest of the reference): {} |", OUTPUTS.join(", "));
+    println!("| case | simulated / CPU time (/ wall time), aeroelastic | baseline (deployment core alone) | ratio of CPU times | difference to 0.1 ms steps (largest over the samples / largest of the reference): {} |", OUTPUTS.join(", "));
     println!("|---|---|---|---|---|");
     if let Some(file) = args.get(3) {
         let db =
@@ -266,7 +338,17 @@ fn main() -> Result<(), Error> {
             ),
             (Case::Deploying, "during the deployment", 0.2),
         ] {
-            println!("| {name} | {:.2}x |", in_process(&mdl, case, span));
+            if let Ok(only) = std::env::var("FOLDWING_BENCH_CASES") {
+                if !name.contains(only.as_str()) {
+                    continue;
+                }
+            }
+            let t = in_process(&mdl, case, span);
+            println!(
+                "| {name} | {:.2}x ({:.2}x wall) |",
+                span / t.cpu,
+                span / t.wall
+            );
         }
         return Ok(());
     }
@@ -280,25 +362,45 @@ fn main() -> Result<(), Error> {
         ),
         (Case::Deploying, "during the deployment (0 to 0.2 s)", 0.2),
     ] {
-        let (base, _) = run(&fmu, case, false, 0.0, H, span)?;
-        // The reference: exact schedule, 0.1 ms steps.
+        // FOLDWING_BENCH_CASES=constant (a substring of the names) runs
+        // only those cases.
+        if let Ok(only) = std::env::var("FOLDWING_BENCH_CASES") {
+            if !name.contains(only.as_str()) {
+                continue;
+            }
+        }
+        // The machine is shared: the baseline is the faster of two runs,
+        // one before and one after the aeroelastic ones.
+        let (mut base, _) = run(&fmu, case, false, 0.0, H, span, false)?;
+        // The reference: exact schedule, 0.1 ms steps, dense.
         let reference_span = span.min(0.2);
-        let (_, fine) = run(&fmu, case, true, 0.0, H / 10.0, reference_span)?;
+        let (_, fine) = run(&fmu, case, true, 0.0, H / 10.0, reference_span, true)?;
+        let mut rows = Vec::new();
         for tol in [0.0, default_tol] {
             if case == Case::Constant && tol != 0.0 {
                 continue;
             }
-            let (wall, samples) = run(&fmu, case, true, tol, H, span)?;
+            let (wall, samples) = run(&fmu, case, true, tol, H, span, false)?;
             let n = fine.len();
             let err: Vec<String> = rel_errors(&samples[..n], &fine)
                 .iter()
                 .map(|e| format!("{e:.1e}"))
                 .collect();
+            rows.push((tol, wall, err));
+        }
+        let again = run(&fmu, case, false, 0.0, H, span, false)?.0;
+        base = Times {
+            wall: base.wall.min(again.wall),
+            cpu: base.cpu.min(again.cpu),
+        };
+        for (tol, t, err) in rows {
             println!(
-                "| {name}, schedule_tolerance {tol} | {:.2}x | {:.1}x | {:.4} | {} |",
-                span / wall,
-                span / base,
-                base / wall,
+                "| {name}, schedule_tolerance {tol} | {:.2}x ({:.2}x wall) | {:.1}x ({:.1}x wall) | {:.4} | {} |",
+                span / t.cpu,
+                span / t.wall,
+                span / base.cpu,
+                span / base.wall,
+                base.cpu / t.cpu,
                 err.join(", ")
             );
         }

@@ -74,7 +74,7 @@ const SAVE_AT: usize = 60;
 fn state_bits(m: &FoldingWing) -> Vec<u64> {
     m.out_of_plane()
         .unwrap()
-        .x
+        .x()
         .iter()
         .map(|v| v.to_bits())
         .collect()
@@ -205,7 +205,8 @@ fn the_locked_wing_steps_with_the_locked_configurations_matrices() {
             let oop = m.out_of_plane().unwrap();
             let st = &oop.model.structure;
             let n = st.len();
-            let (q, qd) = (oop.x.rows(0, n), oop.x.rows(n, n));
+            let x = oop.x();
+            let (q, qd) = (x.rows(0, n), x.rows(n, n));
             0.5 * (qd.transpose() * st.mass() * qd)[(0, 0)]
                 + 0.5 * (q.transpose() * st.stiffness(p.lock_phi) * q)[(0, 0)]
         };
@@ -217,7 +218,7 @@ fn the_locked_wing_steps_with_the_locked_configurations_matrices() {
             worst = worst.max((energy(&m) - e0).abs() / e0);
         }
         let (step, _) = m.out_of_plane().unwrap().cache_keys();
-        let (at, _): (Schedule, f64) = step.unwrap();
+        let (at, _, _): (Schedule, f64, u32) = step.unwrap();
         println!("tolerance {tolerance}: energy {e0:e} J, largest relative drift {worst:e}; matrices at theta1 {}, phi {}", at.theta1, at.phi);
         assert_eq!((at.theta1, at.phi), (p.lock_theta1, p.lock_phi));
         assert!(

@@ -17,7 +17,7 @@ use foldingwing::fmu_model::FoldingWing;
 use foldingwing::model::params::Params;
 use foldingwing::structure::{WingOptions, WingStructure};
 use foldingwing::timedomain::database::{Database, DatabaseOptions};
-use foldingwing::timedomain::outofplane::{OutOfPlaneModel, Schedule};
+use foldingwing::timedomain::outofplane::{OutOfPlaneModel, Schedule, MODAL_MATCH};
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -86,8 +86,9 @@ fn energy(m: &FoldingWing, g: &nalgebra::DVector<f64>) -> f64 {
     let n = st.len();
     let k = st.stiffness(PI);
     let qs = k.clone().lu().solve(g).unwrap();
-    let q = oop.x.rows(0, n) - qs;
-    let qd = oop.x.rows(n, n);
+    let q = oop.x().rows(0, n) - qs;
+    let x = oop.x();
+    let qd = x.rows(n, n);
     0.5 * (qd.transpose() * st.mass() * qd)[(0, 0)] + 0.5 * (q.transpose() * &k * &q)[(0, 0)]
 }
 
@@ -138,14 +139,20 @@ fn the_undamped_structure_in_vacuum_keeps_its_energy_and_the_step_does_not_matte
         energy(&m, &g)
     };
     assert!(e0 > 0.0);
-    let scale = a.out_of_plane().unwrap().x.amax();
+    let scale = a.out_of_plane().unwrap().x().amax();
     for (name, m) in [("h = 0.25 ms", &b), ("h = 4 ms", &c)] {
-        let d = (&m.out_of_plane().unwrap().x - &a.out_of_plane().unwrap().x).amax();
+        let d = (m.out_of_plane().unwrap().x() - a.out_of_plane().unwrap().x()).amax();
         println!(
             "{name}: largest state difference from h = 1 ms {:.2e} of the largest state",
             d / scale
         );
-        assert!(d <= 1e-9 * scale, "{name}: {d} against {scale}");
+        // The 0.25 ms run turns modal after MODAL_AFTER steps: its
+        // transition matches the dense one to MODAL_MATCH (1e-8) of the
+        // largest entry; the dense runs agree to 1e-10.
+        assert!(
+            d <= 2.0 * MODAL_MATCH * scale,
+            "{name}: {d} against {scale}"
+        );
     }
     for (name, m) in [("h = 1 ms", &a), ("h = 0.25 ms", &b), ("h = 4 ms", &c)] {
         let e = energy(m, &g);
@@ -154,7 +161,7 @@ fn the_undamped_structure_in_vacuum_keeps_its_energy_and_the_step_does_not_matte
     }
     // The inner plate's 10 g load pushes the wing along -z: the tip
     // moves against the specific force.
-    assert!(a.out_of_plane().unwrap().x.iter().all(|v| v.is_finite()));
+    assert!(a.out_of_plane().unwrap().x().iter().all(|v| v.is_finite()));
 }
 
 /// Matrix pencil (Hua & Sarkar 1990) on samples `y` at step `h`, of the
@@ -349,7 +356,7 @@ fn the_state_restores_the_out_of_plane_states_bit_for_bit() {
     b.deserialize(&saved).unwrap();
     b.do_step(t + 1e-3, 1e-3, &mut VecLogger::default())
         .unwrap();
-    assert_eq!(a.out_of_plane().unwrap().x, b.out_of_plane().unwrap().x);
+    assert_eq!(a.out_of_plane().unwrap().x(), b.out_of_plane().unwrap().x());
     assert!(a.get_real(vr::ALPHA1) != 0.0);
     // An instance without the model refuses those states.
     let mut c = FoldingWing::instantiate(&InstantiateContext::default()).unwrap();
@@ -384,7 +391,7 @@ fn a_held_incidence_settles_on_the_static_aeroelastic_solution_and_the_root_carr
     // deflection are zero (x_L' = R x_L + E q' with q' = 0).
     let k = mdl.structure.stiffness(PI) - &aero.a0 * qd;
     let qs = k.lu().solve(&(&extras.f_alpha * (qd * alpha))).unwrap();
-    let q = oop.x.rows(0, n).into_owned();
+    let q = oop.x().rows(0, n).into_owned();
     let err = (&q - &qs).amax() / qs.amax();
     let lift = qd * ((&extras.a0 * &qs)[0] + extras.y_alpha[0] * alpha);
     let fmu_lift = m.get_real(vr::AERO_LIFT);
@@ -532,7 +539,7 @@ fn a_state_taken_with_lagging_caches_continues_bit_for_bit_with_the_schedule_tol
         t += h;
         assert_eq!(m.get_real(vr::AERO_LIFT), b.get_real(vr::AERO_LIFT));
     }
-    assert_eq!(m.out_of_plane().unwrap().x, b.out_of_plane().unwrap().x);
+    assert_eq!(m.out_of_plane().unwrap().x(), b.out_of_plane().unwrap().x());
 }
 
 #[test]
@@ -555,4 +562,109 @@ fn entering_the_transonic_band_is_logged_once_per_crossing() {
     assert_eq!(count(&mut m, 350.0, &mut t), 0); // still inside
     assert_eq!(count(&mut m, 450.0, &mut t), 0); // M 1.32: left
     assert_eq!(count(&mut m, 400.0, &mut t), 1); // M 1.18: entered again
+}
+
+/// Outputs of `m` that the modal step must reproduce (those that a
+/// uniform load normal to the wing excites).
+fn probes(m: &mut FoldingWing) -> [f64; 4] {
+    [
+        vr::TIP_DEFLECTION,
+        vr::ROOT_FORCE_Z,
+        vr::ROOT_MOMENT_X,
+        vr::ROOT_BENDING_MOMENT,
+    ]
+    .map(|r| m.get_real(r))
+}
+
+/// With the inputs held, after MODAL_AFTER steps with the same schedule
+/// the step turns modal (a 2 x 2 product per pair of states): it
+/// continues the dense exponential's trajectory to rounding. The reference
+/// stays dense: V moves by one part in 2^52 every step, within a schedule
+/// tolerance of 1e-12, so the step is reused but never repeats exactly.
+/// At 200 m/s in vacuum (the lag roots at -beta V / b; the coarse model's
+/// eigenvectors in air do not pass the modal gate, the default model's
+/// do: `bench_fmu` compares that case with a dense reference).
+#[test]
+fn the_modal_step_continues_the_dense_one() {
+    use foldingwing::timedomain::outofplane::MODAL_AFTER;
+    let p = Params::default();
+    let start = deployed(&p);
+    let h = 1e-3;
+    let setup = |m: &mut FoldingWing| {
+        m.set_real(vr::V, 200.0);
+        m.set_real(vr::RHO, 0.0);
+        m.set_real(vr::ALPHA, 0.02);
+        m.set_real(vr::BODY_ACCEL_Z, 50.0);
+    };
+    let mut a = start.clone();
+    let mut b = start.clone();
+    setup(&mut a);
+    setup(&mut b);
+    a.set_real(vr::SCHEDULE_TOLERANCE, 0.0);
+    b.set_real(vr::SCHEDULE_TOLERANCE, 1e-12);
+    let mut t = a.time();
+    let steps = MODAL_AFTER as usize + 300;
+    let mut worst = [0.0f64; 4];
+    let mut scale = [0.0f64; 4];
+    for i in 0..steps {
+        b.set_real(vr::V, 200.0 * (1.0 + f64::EPSILON * (i % 2) as f64));
+        a.do_step(t, h, &mut VecLogger::default()).unwrap();
+        b.do_step(t, h, &mut VecLogger::default()).unwrap();
+        t += h;
+        let (ya, yb) = (probes(&mut a), probes(&mut b));
+        for k in 0..4 {
+            worst[k] = worst[k].max((ya[k] - yb[k]).abs());
+            scale[k] = scale[k].max(yb[k].abs());
+        }
+    }
+    assert!(a.out_of_plane().unwrap().is_modal());
+    assert!(!b.out_of_plane().unwrap().is_modal());
+    let rel: Vec<f64> = worst.iter().zip(&scale).map(|(w, s)| w / s).collect();
+    let shown: Vec<String> = rel.iter().map(|e| format!("{e:.1e}")).collect();
+    println!(
+        "modal against dense over {steps} steps (tip.deflection, root.force_z, root.moment_x, root.bending_moment): {}",
+        shown.join(", ")
+    );
+    assert!(rel.iter().all(|&e| e < 1e-8), "{rel:?}");
+}
+
+/// A state saved just before the switch to the modal step, and one after
+/// it, continue bit for bit in other instances, as the original did.
+#[test]
+fn the_state_restores_bit_for_bit_across_the_switch_to_the_modal_step() {
+    use foldingwing::timedomain::outofplane::MODAL_AFTER;
+    let p = Params::default();
+    let mut m = deployed(&p);
+    m.set_real(vr::V, 200.0);
+    m.set_real(vr::RHO, 0.0);
+    m.set_real(vr::BODY_ACCEL_Z, 50.0);
+    let h = 1e-3;
+    let mut t = m.time();
+    let (before, after) = (MODAL_AFTER as usize - 2, MODAL_AFTER as usize + 5);
+    let mut saved = Vec::new();
+    let mut original = Vec::new();
+    for i in 0..MODAL_AFTER as usize + 40 {
+        if i == before || i == after {
+            saved.push((i, t, m.serialize()));
+        }
+        m.do_step(t, h, &mut VecLogger::default()).unwrap();
+        t += h;
+        original.push(probes(&mut m));
+    }
+    assert!(m.out_of_plane().unwrap().is_modal());
+    for (i0, t_saved, bytes) in saved {
+        let mut a = deployed(&p);
+        a.deserialize(&bytes).unwrap();
+        let mut b = a.clone();
+        let mut t = t_saved;
+        for k in 0..30 {
+            a.do_step(t, h, &mut VecLogger::default()).unwrap();
+            b.do_step(t, h, &mut VecLogger::default()).unwrap();
+            t += h;
+            let y = probes(&mut a);
+            assert_eq!(y, original[i0 + k], "saved at step {i0}, {k} steps on");
+            assert_eq!(y, probes(&mut b));
+        }
+        assert!(a.out_of_plane().unwrap().is_modal());
+    }
 }

@@ -282,7 +282,8 @@ fn out_of_plane_energy_drift(steps: usize) -> Option<f64> {
         let oop = w.out_of_plane().unwrap();
         let st = &oop.model.structure;
         let n = st.len();
-        let (q, qd) = (oop.x.rows(0, n), oop.x.rows(n, n));
+        let x = oop.x();
+        let (q, qd) = (x.rows(0, n), x.rows(n, n));
         0.5 * (qd.transpose() * st.mass() * qd)[(0, 0)]
             + 0.5 * (q.transpose() * st.stiffness(phi) * q)[(0, 0)]
     };
@@ -307,7 +308,8 @@ fn out_of_plane_energy_drift(steps: usize) -> Option<f64> {
     let n = st.len();
     let modes = st.normal_modes(phi, 6).unwrap();
     let pm = modes.shapes.transpose() * st.mass();
-    let (eta, etad) = (&pm * oop.x.rows(0, n), &pm * oop.x.rows(n, n));
+    let x = oop.x();
+    let (eta, etad) = (&pm * x.rows(0, n), &pm * x.rows(n, n));
     let shares: Vec<f64> = (0..6)
         .map(|k| 0.5 * (etad[k].powi(2) + (modes.omega[k] * eta[k]).powi(2)) / e0)
         .collect();

@@ -167,8 +167,9 @@ pub const NO_FLUTTER: f64 = crate::timedomain::flutter_table::NO_FLUTTER;
 
 const STATE_MAGIC: &[u8; 4] = b"FWMS";
 /// 2: the out-of-plane parameters, the aeroelastic request and the
-/// out-of-plane states.
-const STATE_VERSION: u16 = 2;
+/// out-of-plane states; 3: with the count of exact repeats of the cached
+/// step (which decides whether the stored states are modal coordinates).
+const STATE_VERSION: u16 = 3;
 
 /// Models built in this process, by the database's hash: an FMU reset per
 /// case of a sweep builds the structure once (immutable data only: the
@@ -342,7 +343,8 @@ impl FoldingWing {
         let n = st.len();
         match st.normal_modes(self.deployment.state.q.y, k + 1) {
             Ok(m) => {
-                let q = oop.x.rows(0, n);
+                let x = oop.x();
+                let q = x.rows(0, n);
                 let shape: DMatrix<f64> = m.shapes.columns(k, 1).into_owned();
                 (shape.transpose() * st.mass() * q)[(0, 0)]
             }
@@ -809,7 +811,7 @@ impl Fmi2Model for FoldingWing {
             // good (issue 7: the deployed wing kept those of short of the
             // locks).
             if before.0 == s.q {
-                if let (Some((at, _)), _) = oop.cache_keys() {
+                if let (Some((at, _, _)), _) = oop.cache_keys() {
                     if (at.theta1, at.phi) != (schedule.theta1, schedule.phi) {
                         oop.invalidate();
                     }
@@ -877,8 +879,11 @@ impl Fmi2Model for FoldingWing {
             None => out.push(0),
             Some(oop) => {
                 out.push(1);
-                out.extend_from_slice(&(oop.x.len() as u32).to_le_bytes());
-                for v in oop.x.iter() {
+                // The state as stored (modal coordinates when the cached
+                // step is modal: restore_caches below reinterprets them).
+                let x = oop.stored_state();
+                out.extend_from_slice(&(x.len() as u32).to_le_bytes());
+                for v in x.iter() {
                     out.extend_from_slice(&v.to_le_bytes());
                 }
                 // Where the caches were computed (a continuation with a
@@ -891,10 +896,11 @@ impl Fmi2Model for FoldingWing {
                 };
                 match step {
                     None => out.push(0),
-                    Some((s, h)) => {
+                    Some((s, h, repeats)) => {
                         out.push(1);
                         put_schedule(&mut out, &s);
                         out.extend_from_slice(&h.to_le_bytes());
+                        out.extend_from_slice(&repeats.to_le_bytes());
                     }
                 }
                 match maps {
@@ -975,7 +981,7 @@ impl Fmi2Model for FoldingWing {
                         "it holds out-of-plane states but this instance runs without the aeroelastic model",
                     ));
                 };
-                if count as usize != mine.x.len()
+                if count as usize != mine.stored_state().len()
                     || shaping(&mine.model.structure.params) != shaping(&restored.params)
                 {
                     return Err(bad(
@@ -984,7 +990,7 @@ impl Fmi2Model for FoldingWing {
                 }
                 let mut oop = OutOfPlane::new(mine.model.clone());
                 oop.tolerance = restored.schedule_tolerance;
-                for v in oop.x.iter_mut() {
+                for v in oop.stored_state_mut().iter_mut() {
                     *v = r.f64().ok_or_else(|| bad("truncated"))?;
                     if !v.is_finite() {
                         return Err(bad("non-finite out-of-plane state"));
@@ -1024,7 +1030,9 @@ impl Fmi2Model for FoldingWing {
                         if !(h > 0.0 && h.is_finite()) {
                             return Err(bad("corrupted out-of-plane step"));
                         }
-                        Some((s, h))
+                        let repeats =
+                            u32::from_le_bytes(r.take::<4>().ok_or_else(|| bad("truncated"))?);
+                        Some((s, h, repeats))
                     }
                     None => None,
                 };

@@ -40,11 +40,14 @@
 
 use super::database::Database;
 use super::rational::RationalAero;
-use super::statespace::{assemble_rational, StateSpace, Structure};
+use super::statespace::{
+    assemble_rational, balance, exponential, real_modes, RealModes, StateSpace, Structure,
+};
 use crate::model::geometry::Configuration;
 use crate::structure::legendre::gauss_legendre;
 use crate::structure::{PlateId, WingStructure};
 use nalgebra::{DMatrix, DVector, Vector3};
+use num_complex::Complex64;
 use std::sync::Arc;
 
 /// The Mach band in which the database bridges the doublet lattice and
@@ -288,22 +291,187 @@ pub struct Forcing {
 struct Step {
     schedule: Schedule,
     h: f64,
-    /// exp(A h).
-    transition: DMatrix<f64>,
-    /// int_0^h exp(A s) ds B (states x n).
-    input: DMatrix<f64>,
+    /// How many steps in a row, up to [`MODAL_AFTER`], reused it with
+    /// exactly its schedule (a schedule tolerance's lag does not count).
+    repeats: u32,
+    map: Map,
     /// Steady generalized forces per unit incidence and dynamic pressure.
     f_alpha: DVector<f64>,
+}
+
+/// How a step maps the stored state (see [`OutOfPlane::stored_state`]).
+#[derive(Clone, Debug)]
+enum Map {
+    /// The state is x: `x <- Phi x + Gamma g`.
+    Dense {
+        /// Phi = exp(A h).
+        transition: DMatrix<f64>,
+        /// Gamma = int_0^h exp(A s) ds B (states x n).
+        input: DMatrix<f64>,
+    },
+    /// The state is zeta, the real modal coordinates of A
+    /// ([`RealModes`]): per block L_k of one or two coordinates,
+    /// `z_k <- exp(L_k h) z_k + int_0^h exp(L_k s) ds (V^-1 B g)_k`: the
+    /// same exact discretization, a 2 x 2 product per pair of states.
+    Modal {
+        /// V: `x = V zeta`.
+        basis: DMatrix<f64>,
+        /// (first coordinate, size) per block.
+        blocks: Vec<(usize, usize)>,
+        /// exp(L_k h), row-major.
+        decay: Vec<[f64; 4]>,
+        /// int_0^h exp(L_k s) ds, row-major.
+        weight: Vec<[f64; 4]>,
+        /// V^-1 B (states x n).
+        input: DMatrix<f64>,
+    },
+}
+
+/// After this many steps in a row with exactly the same schedule (the wing
+/// locked, the inputs held) the dense step is replaced by the modal one:
+/// its decomposition costs some 4000 dense steps (on 248 states, about
+/// 60 ms against 12 us), so it is not spent on schedules that change
+/// every few steps.
+pub const MODAL_AFTER: u32 = 500;
+
+/// The modal step is used only if its transition `V exp(L h) V^-1`
+/// matches the dense exponential's to this fraction of the largest entry
+/// (both balanced): the eigenvectors of the lag roots, which come in
+/// clusters (each of Roger's roots once per coordinate), carry rounding
+/// of that order (measured 6e-9 on the default model in air, 2e-12 in
+/// vacuum; the outputs then differ by 1e-10 to 1e-9 from a dense run).
+pub const MODAL_MATCH: f64 = 1e-8;
+
+/// Largest condition number of the modal basis V for which a step is taken
+/// in modal coordinates (their rounding is about it times 1e-16); beyond
+/// it, near a coalescence of two roots say, the dense exponential serves.
+pub const MAX_MODAL_CONDITION: f64 = 1e7;
+
+/// A modal form with the blocks' exp(L_k h) and their integrals.
+struct ModalStep {
+    modes: RealModes,
+    decay: Vec<[f64; 4]>,
+    weight: Vec<[f64; 4]>,
+}
+
+fn modal_step(modes: RealModes, h: f64) -> ModalStep {
+    let (decay, weight) = modes
+        .blocks
+        .iter()
+        .zip(&modes.matrices)
+        .map(|(&(_, size), l)| block_step(l, size, h))
+        .unzip();
+    ModalStep {
+        modes,
+        decay,
+        weight,
+    }
+}
+
+/// Whether the modal step is the dense one to rounding: its transition
+/// `V exp(L h) V^-1` matches the dense `transition` to [`MODAL_MATCH`] of
+/// the largest entry, and its input map `V W V^-1 B` (W the blocks'
+/// integrals, `vib` = V^-1 B) the dense `input` to [`MODAL_MATCH`] of
+/// each column's largest entry, all balanced (rows scaled by D^-1, columns
+/// of the transition by D).
+fn modal_matches(
+    m: &ModalStep,
+    transition: &DMatrix<f64>,
+    input: &DMatrix<f64>,
+    vib: &DMatrix<f64>,
+) -> bool {
+    let modes = &m.modes;
+    // V times a block diagonal (per block, row-major).
+    let times_blocks = |blocks: &[[f64; 4]]| {
+        let mut out = modes.basis.clone();
+        for (&(o, size), e) in modes.blocks.iter().zip(blocks) {
+            if size == 1 {
+                out.column_mut(o).scale_mut(e[0]);
+            } else {
+                let (c0, c1) = (modes.basis.column(o), modes.basis.column(o + 1));
+                let n0 = c0 * e[0] + c1 * e[2];
+                let n1 = c0 * e[1] + c1 * e[3];
+                out.set_column(o, &n0);
+                out.set_column(o + 1, &n1);
+            }
+        }
+        out
+    };
+    let phi = times_blocks(&m.decay) * &modes.inverse;
+    let gamma = times_blocks(&m.weight) * vib;
+    let d = &modes.scaling;
+    let n = phi.nrows();
+    let (mut diff, mut top) = (0.0f64, 0.0f64);
+    for j in 0..n {
+        for i in 0..n {
+            let s = d[j] / d[i];
+            diff = diff.max(((phi[(i, j)] - transition[(i, j)]) * s).abs());
+            top = top.max((transition[(i, j)] * s).abs());
+        }
+    }
+    if !(diff.is_finite() && diff <= MODAL_MATCH * top) {
+        return false;
+    }
+    (0..input.ncols()).all(|j| {
+        let (mut diff, mut top) = (0.0f64, 0.0f64);
+        for i in 0..n {
+            diff = diff.max(((gamma[(i, j)] - input[(i, j)]) / d[i]).abs());
+            top = top.max((input[(i, j)] / d[i]).abs());
+        }
+        diff.is_finite() && diff <= MODAL_MATCH * top
+    })
+}
+
+/// exp(L h) and int_0^h exp(L s) ds of one block of the modal form (size 1
+/// or 2, row-major): closed form for a size 1, else the top row of blocks
+/// of the exponential of `[[L h, I h], [0, 0]]` (4 x 4).
+fn block_step(l: &[f64; 4], size: usize, h: f64) -> ([f64; 4], [f64; 4]) {
+    if size == 1 {
+        let p = phi1(Complex64::new(l[0], 0.0), h).re;
+        return ([(l[0] * h).exp(), 0.0, 0.0, 0.0], [p, 0.0, 0.0, 0.0]);
+    }
+    let mut aug = DMatrix::<f64>::zeros(4, 4);
+    for i in 0..2 {
+        for j in 0..2 {
+            aug[(i, j)] = l[2 * i + j] * h;
+        }
+        aug[(i, 2 + i)] = h;
+    }
+    let e = exponential(&aug);
+    (
+        [e[(0, 0)], e[(0, 1)], e[(1, 0)], e[(1, 1)]],
+        [e[(0, 2)], e[(0, 3)], e[(1, 2)], e[(1, 3)]],
+    )
+}
+
+/// `(e^(lambda h) - 1) / lambda`, accurate for small `lambda h` (h at 0).
+fn phi1(lambda: Complex64, h: f64) -> Complex64 {
+    let z = lambda * h;
+    if z.norm() < 1e-3 {
+        // Taylor to z^3: the next term is below 1e-14 relative.
+        h * (1.0 + z * (0.5 + z * (1.0 / 6.0 + z / 24.0)))
+    } else {
+        // e^z - 1 without cancellation: expm1(x) cos y - 2 sin^2(y / 2)
+        // + i e^x sin y.
+        let (x, y) = (z.re, z.im);
+        let half = (0.5 * y).sin();
+        let em1 = Complex64::new(x.exp_m1() * y.cos() - 2.0 * half * half, x.exp() * y.sin());
+        em1 / lambda
+    }
 }
 
 /// The state and the cached discretization of one instance.
 #[derive(Clone, Debug)]
 pub struct OutOfPlane {
     pub model: Arc<OutOfPlaneModel>,
-    /// `(q, q', x_L)`.
-    pub x: DVector<f64>,
+    /// The state as stored: `x = (q, q', x_L)` itself, or its real modal
+    /// coordinates in the basis of the cached step when that step is modal
+    /// ([`Self::x`] gives x either way).
+    state: DVector<f64>,
     step: Option<Box<Step>>,
     maps: Option<Box<OutputMaps>>,
+    /// Counts the steps and maps computed: the key of `work.cv`.
+    generation: (u64, u64),
     /// Number of exponentials computed (for tests and benchmarks).
     pub recomputed: u64,
     /// How far the schedule may move before the matrices are recomputed
@@ -330,6 +498,11 @@ struct Work {
     /// C x and D g of the outputs (10 each).
     cx: DVector<f64>,
     dg: DVector<f64>,
+    /// V^-1 B g of a modal step (states).
+    u: DVector<f64>,
+    /// C V for the output maps and the modal basis of the generations
+    /// `cv.0` (outputs straight from the modal coordinates).
+    cv: Option<((u64, u64), DMatrix<f64>)>,
 }
 
 impl Work {
@@ -342,6 +515,8 @@ impl Work {
             gamma_valid: false,
             cx: DVector::zeros(OUTPUTS),
             dg: DVector::zeros(OUTPUTS),
+            u: DVector::zeros(ns),
+            cv: None,
         }
     }
 }
@@ -351,7 +526,7 @@ const OUTPUTS: usize = 10;
 
 impl PartialEq for OutOfPlane {
     fn eq(&self, other: &Self) -> bool {
-        Arc::ptr_eq(&self.model, &other.model) && self.x == other.x
+        Arc::ptr_eq(&self.model, &other.model) && self.x() == other.x()
     }
 }
 
@@ -362,9 +537,10 @@ impl OutOfPlane {
         let work = Work::new(model.coordinates(), n);
         OutOfPlane {
             model,
-            x: DVector::zeros(n),
+            state: DVector::zeros(n),
             step: None,
             maps: None,
+            generation: (0, 0),
             recomputed: 0,
             tolerance: 0.0,
             work,
@@ -385,78 +561,223 @@ impl OutOfPlane {
         self.forces_with(s, f, &extras.f_alpha)
     }
 
+    /// The state x = (q, q', x_L) (computed from the modal coordinates
+    /// when the cached step is modal).
+    pub fn x(&self) -> DVector<f64> {
+        match self.step.as_deref().map(|st| &st.map) {
+            Some(Map::Modal { basis, .. }) => basis * &self.state,
+            _ => self.state.clone(),
+        }
+    }
+
+    /// Whether the cached step is modal (after [`MODAL_AFTER`] steps with
+    /// exactly the same schedule and a well-conditioned eigenbasis).
+    pub fn is_modal(&self) -> bool {
+        matches!(
+            self.step.as_deref().map(|st| &st.map),
+            Some(Map::Modal { .. })
+        )
+    }
+
+    /// The state as stored and serialized: x, or, when the cached step is
+    /// modal, its modal coordinates (a restored state continues bit for
+    /// bit only in the same representation: [`Self::restore_caches`]
+    /// recomputes the step, and so the basis, at the saved keys).
+    pub fn stored_state(&self) -> &DVector<f64> {
+        &self.state
+    }
+
+    /// The stored state to overwrite (restoring a serialized state, before
+    /// [`Self::restore_caches`] with the keys saved with it).
+    pub fn stored_state_mut(&mut self) -> &mut DVector<f64> {
+        &mut self.state
+    }
+
     /// Advance by `h` > 0 with the schedule and the forcing held.
     pub fn advance(&mut self, h: f64, s: &Schedule, f: &Forcing) -> Result<(), String> {
         let db = &self.model.database;
-        let fresh = match &self.step {
+        let (fresh, exact) = match &self.step {
             // Masters that compute the step as the difference of two
             // communication points round it in the last bits: such steps
             // share the discretization (a phase error below 1e-7 rad per
             // step in the 73 kHz mode).
             Some(st) => {
-                (st.h - h).abs() > STEP_MATCH * h
-                    || !st.schedule.serves(s, db, self.tolerance, true)
+                let fresh = (st.h - h).abs() > STEP_MATCH * h
+                    || !st.schedule.serves(s, db, self.tolerance, true);
+                (fresh, !fresh && st.schedule == *s)
             }
-            None => true,
+            None => (true, false),
         };
-        if fresh {
-            self.step = Some(Box::new(self.discretize(h, s)?));
-            self.recomputed += 1;
-            self.work.gamma_valid = false;
+        let repeats = match &self.step {
+            Some(st) if exact => (st.repeats + 1).min(MODAL_AFTER),
+            _ => 0,
+        };
+        let upgrade = !fresh
+            && repeats == MODAL_AFTER
+            && matches!(
+                self.step.as_deref().map(|st| &st.map),
+                Some(Map::Dense { .. })
+            )
+            && self
+                .step
+                .as_ref()
+                .is_some_and(|st| st.repeats < MODAL_AFTER);
+        // A new discretization takes the state into its representation;
+        // both are kept aside until the step has succeeded.
+        let mut staged = None;
+        if fresh || upgrade {
+            let (key_s, key_h) = match (&self.step, upgrade) {
+                (Some(st), true) => (st.schedule, st.h),
+                _ => (*s, h),
+            };
+            let (mut step, inverse) = self.discretize(key_h, &key_s, upgrade)?;
+            step.repeats = repeats;
+            let x = self.x();
+            let state = match inverse {
+                Some(inv) => inv * x,
+                None => x,
+            };
+            staged = Some((Box::new(step), state));
         }
-        let st = self.step.as_ref().expect("just set");
+        let fresh = fresh || upgrade;
+        let (st, state) = match &staged {
+            Some((st, state)) => (&**st, state),
+            None => (self.step.as_deref().expect("not fresh"), &self.state),
+        };
         let w = &mut self.work;
+        if fresh {
+            w.gamma_valid = false;
+        }
         forces_into(&self.model, s, f, &st.f_alpha, &mut w.g);
-        // x <- Phi x + Gamma g, in place (the same products as
-        // `&Phi * &x + &Gamma * g`, so the same bits).
+        // With the inputs held the forces repeat bit for bit: Gamma g is
+        // then reused (the same bits as recomputing it).
         let same = |a: &DVector<f64>, b: &DVector<f64>| {
             a.iter()
                 .zip(b.iter())
                 .all(|(x, y)| x.to_bits() == y.to_bits())
         };
-        if !w.gamma_valid || !same(&w.gamma_of, &w.g) {
-            w.gamma_g.gemv(1.0, &st.input, &w.g, 0.0);
+        let reuse = w.gamma_valid && same(&w.gamma_of, &w.g);
+        match &st.map {
+            Map::Dense { transition, input } => {
+                // x <- Phi x + Gamma g, into a preallocated buffer.
+                if !reuse {
+                    w.gamma_g.gemv(1.0, input, &w.g, 0.0);
+                }
+                w.next.gemv(1.0, transition, state, 0.0);
+                w.next += &w.gamma_g;
+            }
+            Map::Modal {
+                blocks,
+                decay,
+                weight,
+                input,
+                ..
+            } => {
+                if !reuse {
+                    w.u.gemv(1.0, input, &w.g, 0.0);
+                    for (&(o, size), p) in blocks.iter().zip(weight) {
+                        if size == 1 {
+                            w.gamma_g[o] = p[0] * w.u[o];
+                        } else {
+                            let (a, b) = (w.u[o], w.u[o + 1]);
+                            w.gamma_g[o] = p[0] * a + p[1] * b;
+                            w.gamma_g[o + 1] = p[2] * a + p[3] * b;
+                        }
+                    }
+                }
+                for (&(o, size), d) in blocks.iter().zip(decay) {
+                    if size == 1 {
+                        w.next[o] = d[0] * state[o] + w.gamma_g[o];
+                    } else {
+                        let (a, b) = (state[o], state[o + 1]);
+                        w.next[o] = d[0] * a + d[1] * b + w.gamma_g[o];
+                        w.next[o + 1] = d[2] * a + d[3] * b + w.gamma_g[o + 1];
+                    }
+                }
+            }
+        }
+        if !reuse {
             w.gamma_of.copy_from(&w.g);
             w.gamma_valid = true;
         }
-        w.next.gemv(1.0, &st.transition, &self.x, 0.0);
-        w.next += &w.gamma_g;
         if w.next.iter().any(|v| !v.is_finite()) {
+            // Nothing changed (a staged discretization's Gamma g is dropped).
+            if fresh {
+                w.gamma_valid = false;
+            }
             return Err("the out-of-plane state is no longer finite".into());
         }
-        std::mem::swap(&mut self.x, &mut w.next);
+        match staged {
+            Some((st, _)) => {
+                self.step = Some(st);
+                self.generation.0 += 1;
+                self.recomputed += 1;
+            }
+            None => self.step.as_mut().expect("not fresh").repeats = repeats,
+        }
+        std::mem::swap(&mut self.state, &mut self.work.next);
         Ok(())
     }
 
-    fn discretize(&self, h: f64, s: &Schedule) -> Result<Step, String> {
+    /// The discretization at (h, s): with `modal`, modal when A has a
+    /// well-conditioned eigenbasis ([`MAX_MODAL_CONDITION`]), with V^-1 (to
+    /// take a state into it), else dense. A function of its arguments
+    /// alone, so that a restored state finds the same one.
+    fn discretize(
+        &self,
+        h: f64,
+        s: &Schedule,
+        modal: bool,
+    ) -> Result<(Step, Option<DMatrix<f64>>), String> {
         let (ss, _) = self.model.state_space(s)?;
-        let (ns, n) = (ss.len(), ss.n);
-        // The input block is scaled to the norm of A h (the top-right block
-        // of the exponential is linear in it), so that it does not add
-        // squarings and their rounding to the transition.
-        let ah = &ss.a * h;
-        let bh = &ss.b * h;
-        let norm1 = |m: &DMatrix<f64>| {
-            m.column_iter()
-                .map(|c| c.iter().map(|v| v.abs()).sum::<f64>())
-                .fold(0.0, f64::max)
-        };
-        let scale = (norm1(&bh) / norm1(&ah).max(1.0)).max(f64::MIN_POSITIVE);
-        let mut aug = DMatrix::zeros(ns + n, ns + n);
-        aug.view_mut((0, 0), (ns, ns)).copy_from(&ah);
-        aug.view_mut((0, ns), (ns, n)).copy_from(&(bh / scale));
-        let e = balanced_exp(aug);
-        Ok(Step {
-            schedule: *s,
-            h,
-            transition: e.view((0, 0), (ns, ns)).into_owned(),
-            input: e.view((0, ns), (ns, n)).into_owned() * scale,
-            f_alpha: self
-                .model
-                .database
-                .extras(s.theta1, s.phi, s.mach())
-                .f_alpha,
-        })
+        let f_alpha = self
+            .model
+            .database
+            .extras(s.theta1, s.phi, s.mach())
+            .f_alpha;
+        let (transition, input) = dense_discretization(&ss, h);
+        let modal = modal
+            .then(|| real_modes(&ss.a, MAX_MODAL_CONDITION))
+            .flatten()
+            .map(|m| {
+                let vib = &m.inverse * &ss.b;
+                (modal_step(m, h), vib)
+            })
+            .filter(|(m, vib)| modal_matches(m, &transition, &input, vib));
+        if let Some((
+            ModalStep {
+                modes,
+                decay,
+                weight,
+            },
+            vib,
+        )) = modal
+        {
+            let step = Step {
+                schedule: *s,
+                h,
+                repeats: 0,
+                map: Map::Modal {
+                    basis: modes.basis,
+                    blocks: modes.blocks,
+                    decay,
+                    weight,
+                    input: vib,
+                },
+                f_alpha,
+            };
+            return Ok((step, Some(modes.inverse)));
+        }
+        Ok((
+            Step {
+                schedule: *s,
+                h,
+                repeats: 0,
+                map: Map::Dense { transition, input },
+                f_alpha,
+            },
+            None,
+        ))
     }
 
     /// An impulse `impulse` (N.s, along +z) at the local point (s, c) of
@@ -472,7 +793,18 @@ impl OutOfPlane {
     ) -> Result<(), String> {
         let (ss, _) = self.model.state_space(sch)?;
         let row = self.model.structure.local_rows(plate, s, c).w;
-        self.x += &ss.b * (row * impulse);
+        let dx = &ss.b * (row * impulse);
+        match self.step.as_deref().map(|st| &st.map) {
+            Some(Map::Modal { basis, .. }) => {
+                let dz = basis
+                    .clone()
+                    .lu()
+                    .solve(&dx)
+                    .ok_or("the modal basis is singular")?;
+                self.state += dz;
+            }
+            _ => self.state += dx,
+        }
         self.maps = None;
         Ok(())
     }
@@ -491,12 +823,13 @@ impl OutOfPlane {
         let n = self.model.coordinates();
         let (ss, _) = self.model.state_space(sch)?;
         let g = self.forces(sch, f);
-        let rate = &ss.a * &self.x + &ss.b * g;
+        let x = self.x();
+        let rate = &ss.a * &x + &ss.b * g;
         let r = self.model.structure.local_rows(plate, s, c);
-        let q = self.x.rows(0, n);
+        let q = x.rows(0, n);
         Ok([
             r.w.dot(&q),
-            r.w.dot(&self.x.rows(n, n)),
+            r.w.dot(&x.rows(n, n)),
             r.w.dot(&rate.rows(n, n)),
             r.w_s.dot(&q),
             r.w_c.dot(&q),
@@ -504,40 +837,53 @@ impl OutOfPlane {
     }
 
     /// Where the cached discretization and output maps were computed (the
-    /// schedule and step size, the schedule): with a schedule tolerance
+    /// schedule, step size and count of exact repeats, which decides
+    /// whether the step is modal; the schedule): with a schedule tolerance
     /// the discretization may lag behind the current schedule, so that a
     /// restored state continues bit for bit only with the same one
     /// ([`Self::restore_caches`]); the output maps follow from it and the
     /// schedule of the outputs ([`Self::outputs`]), and their key only
     /// spares recomputing them.
-    pub fn cache_keys(&self) -> (Option<(Schedule, f64)>, Option<Schedule>) {
+    pub fn cache_keys(&self) -> (Option<(Schedule, f64, u32)>, Option<Schedule>) {
         (
-            self.step.as_ref().map(|st| (st.schedule, st.h)),
+            self.step.as_ref().map(|st| (st.schedule, st.h, st.repeats)),
             self.maps.as_ref().map(|m| m.schedule),
         )
     }
 
-    /// Recompute the caches at the keys [`Self::cache_keys`] gave.
+    /// Recompute the caches at the keys [`Self::cache_keys`] gave. The
+    /// stored state is taken as it was saved with them: in the modal
+    /// coordinates of the step at `step` when that step is modal (it is
+    /// not converted).
     pub fn restore_caches(
         &mut self,
-        step: Option<(Schedule, f64)>,
+        step: Option<(Schedule, f64, u32)>,
         maps: Option<Schedule>,
     ) -> Result<(), String> {
         self.step = match step {
-            Some((s, h)) => Some(Box::new(self.discretize(h, &s)?)),
+            Some((s, h, repeats)) => {
+                let mut st = self.discretize(h, &s, repeats >= MODAL_AFTER)?.0;
+                st.repeats = repeats.min(MODAL_AFTER);
+                Some(Box::new(st))
+            }
             None => None,
         };
+        self.generation.0 += 1;
         self.work.gamma_valid = false;
         self.maps = match maps {
             Some(s) => Some(Box::new(self.model.output_maps(&s)?)),
             None => None,
         };
+        self.generation.1 += 1;
         Ok(())
     }
 
-    /// Forget the cached discretization (after the state is restored, say).
+    /// Forget the cached discretization (after the state is restored, say);
+    /// the state is kept (as x).
     pub fn invalidate(&mut self) {
+        self.state = self.x();
         self.step = None;
+        self.generation.0 += 1;
         self.work.gamma_valid = false;
     }
 
@@ -558,12 +904,23 @@ impl OutOfPlane {
         };
         if self.maps.as_ref().is_none_or(|m| m.schedule != at) {
             self.maps = Some(Box::new(self.model.output_maps(&at)?));
+            self.generation.1 += 1;
         }
         let maps = self.maps.as_ref().expect("just set");
         let w = &mut self.work;
         forces_into(&self.model, s, f, &maps.f_alpha, &mut w.g);
-        // y = C x + D g + e alpha, without allocating.
-        w.cx.gemv(1.0, &maps.c, &self.x, 0.0);
+        // y = C x + D g + e alpha, without allocating; C x = (C V) zeta
+        // from modal coordinates.
+        match self.step.as_deref().map(|st| &st.map) {
+            Some(Map::Modal { basis, .. }) => {
+                if w.cv.as_ref().is_none_or(|(g, _)| *g != self.generation) {
+                    w.cv = Some((self.generation, &maps.c * basis));
+                }
+                let cv = &w.cv.as_ref().expect("just set").1;
+                w.cx.gemv(1.0, cv, &self.state, 0.0);
+            }
+            _ => w.cx.gemv(1.0, &maps.c, &self.state, 0.0),
+        }
         w.dg.gemv(1.0, &maps.d, &w.g, 0.0);
         let y: [f64; OUTPUTS] =
             std::array::from_fn(|i| w.cx[i] + w.dg[i] + maps.e[i] * f.incidence);
@@ -686,55 +1043,39 @@ impl OutOfPlaneModel {
     }
 }
 
-/// exp(X) through a diagonal similarity by powers of two that balances
-/// the rows and columns of X (Parlett & Reinsch 1969, as LAPACK's gebal):
+/// The dense exact discretization: Phi = exp(A h) and
+/// Gamma = int_0^h exp(A s) ds B, from one exponential of the augmented
+/// matrix `[[A, B], [0, 0]] h` (Van Loan 1978), balanced.
+fn dense_discretization(ss: &StateSpace, h: f64) -> (DMatrix<f64>, DMatrix<f64>) {
+    let (ns, n) = (ss.len(), ss.n);
+    // The input block is scaled to the norm of A h (the top-right block
+    // of the exponential is linear in it), so that it does not add
+    // squarings and their rounding to the transition.
+    let ah = &ss.a * h;
+    let bh = &ss.b * h;
+    let norm1 = |m: &DMatrix<f64>| {
+        m.column_iter()
+            .map(|c| c.iter().map(|v| v.abs()).sum::<f64>())
+            .fold(0.0, f64::max)
+    };
+    let scale = (norm1(&bh) / norm1(&ah).max(1.0)).max(f64::MIN_POSITIVE);
+    let mut aug = DMatrix::zeros(ns + n, ns + n);
+    aug.view_mut((0, 0), (ns, ns)).copy_from(&ah);
+    aug.view_mut((0, ns), (ns, n)).copy_from(&(bh / scale));
+    let e = balanced_exp(aug);
+    (
+        e.view((0, 0), (ns, ns)).into_owned(),
+        e.view((0, ns), (ns, n)).into_owned() * scale,
+    )
+}
+
+/// exp(X) through the balancing similarity ([`balance`]):
 /// exp(X) = D exp(D^-1 X D) D^-1, exact in the scaling, and the
-/// exponential of the balanced matrix rounds far less (the rates q' and
-/// the coordinates differ by the structure's frequencies, up to 5e5 1/s).
+/// exponential of the balanced matrix rounds far less.
 fn balanced_exp(mut x: DMatrix<f64>) -> DMatrix<f64> {
     let n = x.nrows();
-    let mut d = vec![1.0f64; n];
-    for _ in 0..20 {
-        let mut done = true;
-        for i in 0..n {
-            let mut c = 0.0;
-            let mut r = 0.0;
-            for j in 0..n {
-                if j != i {
-                    c += x[(j, i)].abs();
-                    r += x[(i, j)].abs();
-                }
-            }
-            if c == 0.0 || r == 0.0 {
-                continue;
-            }
-            let mut f = 1.0;
-            let s = c + r;
-            let (mut c2, mut r2) = (c, r);
-            while c2 < r2 / 2.0 {
-                c2 *= 2.0;
-                r2 /= 2.0;
-                f *= 2.0;
-            }
-            while c2 >= r2 * 2.0 {
-                c2 /= 2.0;
-                r2 *= 2.0;
-                f /= 2.0;
-            }
-            if c2 + r2 < 0.95 * s {
-                done = false;
-                d[i] *= f;
-                for j in 0..n {
-                    x[(i, j)] /= f;
-                    x[(j, i)] *= f;
-                }
-            }
-        }
-        if done {
-            break;
-        }
-    }
-    let mut e = x.exp();
+    let d = balance(&mut x);
+    let mut e = exponential(&x);
     for i in 0..n {
         for j in 0..n {
             e[(i, j)] *= d[i] / d[j];

@@ -125,6 +125,292 @@ impl StateSpace {
     }
 }
 
+/// Diagonal similarity by powers of two that balances the rows and columns
+/// of `x` (Parlett & Reinsch 1969, as LAPACK's gebal, without the
+/// permutation): on return `x` holds `D^-1 X D` and the result is the
+/// diagonal of D. Exact in the scaling; the eigenvalues and the
+/// exponential of the balanced matrix round far less when the rows differ
+/// by orders of magnitude (the rates q' and the coordinates differ by the
+/// structure's frequencies, up to 5e5 1/s).
+pub fn balance(x: &mut DMatrix<f64>) -> Vec<f64> {
+    let n = x.nrows();
+    let mut d = vec![1.0f64; n];
+    for _ in 0..20 {
+        let mut done = true;
+        for i in 0..n {
+            let mut c = 0.0;
+            let mut r = 0.0;
+            for j in 0..n {
+                if j != i {
+                    c += x[(j, i)].abs();
+                    r += x[(i, j)].abs();
+                }
+            }
+            if c == 0.0 || r == 0.0 {
+                continue;
+            }
+            let mut f = 1.0;
+            let s = c + r;
+            let (mut c2, mut r2) = (c, r);
+            while c2 < r2 / 2.0 {
+                c2 *= 2.0;
+                r2 /= 2.0;
+                f *= 2.0;
+            }
+            while c2 >= r2 * 2.0 {
+                c2 /= 2.0;
+                r2 *= 2.0;
+                f /= 2.0;
+            }
+            if c2 + r2 < 0.95 * s {
+                done = false;
+                d[i] *= f;
+                for j in 0..n {
+                    x[(i, j)] /= f;
+                    x[(j, i)] *= f;
+                }
+            }
+        }
+        if done {
+            break;
+        }
+    }
+    d
+}
+
+/// exp(X) by scaling and squaring of the Taylor polynomial of degree 16,
+/// evaluated as Paterson & Stockmeyer (1973) do: X is scaled by 2^-s to a
+/// 1-norm of at most 1/2, where the truncation error is below
+/// 0.5^17 / 17! = 2e-20 relative, the polynomial costs six matrix
+/// products (X^2, X^3, X^4 and three Horner steps in X^4) and no linear
+/// solve, then s squarings. Every operation is a matrix product: on the
+/// sizes of the aeroelastic model (200 to 300) several times faster than
+/// the Padé form with its LU solve.
+pub fn exponential(x: &DMatrix<f64>) -> DMatrix<f64> {
+    let n = x.nrows();
+    let norm1 = x
+        .column_iter()
+        .map(|c| c.iter().map(|v| v.abs()).sum::<f64>())
+        .fold(0.0, f64::max);
+    if !norm1.is_finite() {
+        return DMatrix::from_element(n, n, f64::NAN);
+    }
+    let s = if norm1 > 0.5 {
+        (norm1 / 0.5).log2().ceil() as i32
+    } else {
+        0
+    };
+    let x1 = x * 2f64.powi(-s);
+    let x2 = &x1 * &x1;
+    let x3 = &x2 * &x1;
+    let x4 = &x2 * &x2;
+    // c_k = 1 / k!.
+    let mut c = [1.0f64; 17];
+    for k in 1..17 {
+        c[k] = c[k - 1] / k as f64;
+    }
+    let id = DMatrix::<f64>::identity(n, n);
+    let block = |j: usize| -> DMatrix<f64> {
+        let k = 4 * j;
+        &id * c[k] + &x1 * c[k + 1] + &x2 * c[k + 2] + &x3 * c[k + 3]
+    };
+    let mut r = block(3) + &x4 * c[16];
+    for j in (0..3).rev() {
+        r = block(j) + &x4 * r;
+    }
+    for _ in 0..s {
+        r = &r * &r;
+    }
+    r
+}
+
+/// The real modal form of a real matrix A: `A = V L V^-1` to rounding,
+/// with V real and L block diagonal in blocks of 1 (a real root) or 2 (a
+/// conjugate pair, columns `(Re v, -Im v)` of V for the eigenvector v, so
+/// that `x = Re(v (a + i b))`). The blocks of L are the diagonal blocks of
+/// the computed `V^-1 A V` (Rayleigh quotients: consistent with V and
+/// V^-1, where the Schur form's roots are not, a phase drift over long
+/// runs otherwise); the rest of `V^-1 A V` is rounding.
+#[derive(Clone, Debug)]
+pub struct RealModes {
+    /// (first coordinate, size 1 or 2) of each block.
+    pub blocks: Vec<(usize, usize)>,
+    /// Each block of L, row-major (`[l, 0, 0, 0]` for a size 1).
+    pub matrices: Vec<[f64; 4]>,
+    /// V (states x states): `x = V zeta`.
+    pub basis: DMatrix<f64>,
+    /// V^-1: `zeta = V^-1 x`.
+    pub inverse: DMatrix<f64>,
+    /// 1-norm condition number of V (of the balanced matrix's basis,
+    /// whose rounding is what the coordinates see).
+    pub condition: f64,
+    /// The balancing scales D ([`balance`]): `D^-1 A D` is what was
+    /// decomposed.
+    pub scaling: Vec<f64>,
+}
+
+/// The real modal form of `a` (see [`RealModes`]): balanced, then the real
+/// Schur form `Q T Q^T` (Francis' double-shift QR with a bounded number of
+/// iterations: None if it does not converge), eigenvectors by complex
+/// back-substitution on the quasi-triangular T (as LAPACK's trevc, tiny
+/// pivots replaced by `eps ||T||`), normalized, and V inverted by LU. None
+/// when V's condition number exceeds `max_condition` (nearly defective:
+/// near a coalescence of two roots, say), so that the caller can fall
+/// back to the dense exponential.
+pub fn real_modes(a: &DMatrix<f64>, max_condition: f64) -> Option<RealModes> {
+    let n = a.nrows();
+    if n == 0 || !a.iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    let mut ab = a.clone();
+    let d = balance(&mut ab);
+    let schur = nalgebra::Schur::try_new(ab.clone(), f64::EPSILON, 100 * n.max(10))?;
+    let (q, t) = schur.unpack();
+    let tnorm = t.iter().map(|v| v.abs()).fold(0.0, f64::max);
+    let small = f64::EPSILON * tnorm.max(f64::MIN_POSITIVE);
+    // Diagonal blocks of T: (start, size).
+    let mut tblocks = Vec::new();
+    let mut i = 0;
+    while i < n {
+        if i + 1 < n && t[(i + 1, i)] != 0.0 {
+            tblocks.push((i, 2));
+            i += 2;
+        } else {
+            tblocks.push((i, 1));
+            i += 1;
+        }
+    }
+    let c = |re: f64| Complex64::new(re, 0.0);
+    // Per eigenvector: its root, the T block it belongs to, and whether it
+    // takes two real columns (a complex pair).
+    let mut wanted = Vec::with_capacity(n);
+    for (kb, &(k, size)) in tblocks.iter().enumerate() {
+        if size == 1 {
+            wanted.push((c(t[(k, k)]), kb, false));
+            continue;
+        }
+        let (t11, t12, t21, t22) = (t[(k, k)], t[(k, k + 1)], t[(k + 1, k)], t[(k + 1, k + 1)]);
+        let half = 0.5 * (t11 - t22);
+        let disc = half * half + t12 * t21;
+        let mean = 0.5 * (t11 + t22);
+        if disc < 0.0 {
+            wanted.push((Complex64::new(mean, (-disc).sqrt()), kb, true));
+        } else {
+            // A 2 x 2 block with two real roots (not the standard form).
+            let r = disc.sqrt();
+            wanted.push((c(mean + r), kb, false));
+            wanted.push((c(mean - r), kb, false));
+        }
+    }
+    // The eigenvectors of T as the real columns of the basis (in T's
+    // coordinates).
+    let mut y_re = DMatrix::<f64>::zeros(n, n);
+    let mut blocks = Vec::with_capacity(wanted.len());
+    let mut col = 0;
+    let mut y = vec![c(0.0); n];
+    for &(lambda, kb, pair) in &wanted {
+        let (k, size) = tblocks[kb];
+        y.iter_mut().for_each(|v| *v = c(0.0));
+        let top = k + size;
+        if size == 1 {
+            y[k] = c(1.0);
+        } else {
+            // (T_b - lambda) y_b = 0, from the better-scaled row.
+            let (t11, t12, t21, t22) = (t[(k, k)], t[(k, k + 1)], t[(k + 1, k)], t[(k + 1, k + 1)]);
+            if t12.abs() >= t21.abs() {
+                y[k] = c(t12);
+                y[k + 1] = lambda - t11;
+            } else {
+                y[k] = lambda - t22;
+                y[k + 1] = c(t21);
+            }
+        }
+        for &(ib, isz) in tblocks[..kb].iter().rev() {
+            let rhs = |r: usize, y: &[Complex64]| -> Complex64 {
+                let mut s = c(0.0);
+                for j in ib + isz..top {
+                    s += y[j] * t[(r, j)];
+                }
+                -s
+            };
+            if isz == 1 {
+                let mut p = c(t[(ib, ib)]) - lambda;
+                if p.norm() < small {
+                    p = c(small);
+                }
+                y[ib] = rhs(ib, &y) / p;
+            } else {
+                let (r0, r1) = (rhs(ib, &y), rhs(ib + 1, &y));
+                let a11 = c(t[(ib, ib)]) - lambda;
+                let a12 = c(t[(ib, ib + 1)]);
+                let a21 = c(t[(ib + 1, ib)]);
+                let a22 = c(t[(ib + 1, ib + 1)]) - lambda;
+                let mut det = a11 * a22 - a12 * a21;
+                if det.norm() < small * tnorm {
+                    det = c(small * tnorm);
+                }
+                y[ib] = (r0 * a22 - a12 * r1) / det;
+                y[ib + 1] = (a11 * r1 - a21 * r0) / det;
+            }
+        }
+        let norm = y[..top].iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
+        if !(norm.is_finite() && norm > 0.0) {
+            return None;
+        }
+        for (r, v) in y[..top].iter().enumerate() {
+            y_re[(r, col)] = v.re / norm;
+            if pair {
+                y_re[(r, col + 1)] = -v.im / norm;
+            }
+        }
+        let width = if pair { 2 } else { 1 };
+        blocks.push((col, width));
+        col += width;
+    }
+    if col != n {
+        return None;
+    }
+    let basis = &q * y_re;
+    let inverse = basis.clone().lu().try_inverse()?;
+    let norm1 = |m: &DMatrix<f64>| {
+        m.column_iter()
+            .map(|c| c.iter().map(|v| v.abs()).sum::<f64>())
+            .fold(0.0, f64::max)
+    };
+    let condition = norm1(&basis) * norm1(&inverse);
+    if !(condition.is_finite() && condition <= max_condition) {
+        return None;
+    }
+    // L: the diagonal blocks of V^-1 A V.
+    let av = &ab * &basis;
+    let dot = |r: usize, c: usize| inverse.row(r).transpose().dot(&av.column(c));
+    let matrices = blocks
+        .iter()
+        .map(|&(o, w)| {
+            if w == 1 {
+                [dot(o, o), 0.0, 0.0, 0.0]
+            } else {
+                [dot(o, o), dot(o, o + 1), dot(o + 1, o), dot(o + 1, o + 1)]
+            }
+        })
+        .collect();
+    // Undo the balancing: A = D Ab D^-1, so V = D Vb, V^-1 = Vb^-1 D^-1.
+    let mut basis = basis;
+    let mut inverse = inverse;
+    for (i, di) in d.iter().enumerate() {
+        basis.row_mut(i).scale_mut(*di);
+        inverse.column_mut(i).scale_mut(1.0 / di);
+    }
+    Some(RealModes {
+        blocks,
+        matrices,
+        basis,
+        inverse,
+        condition,
+        scaling: d,
+    })
+}
+
 /// The largest real part of the eigenvalues (1/s) at speed `v`.
 pub fn max_growth(s: &Structure, fit: &RogerFit, semichord: f64, v: f64, rho: f64) -> f64 {
     assemble(s, fit, semichord, v, rho)
@@ -259,5 +545,49 @@ mod tests {
         };
         let b = assemble(&heavier, &none, 0.5, 0.0, 1.2);
         assert!((&ss.a - &b.a).norm() < 1e-12 * b.a.norm());
+    }
+
+    /// The real modal form reproduces A (A V = V L, L the real blocks of
+    /// the roots) and the exponential (V e^(L h) V^-1 against the Padé
+    /// exponential), on the 2-dof model with lags, in air and moving.
+    #[test]
+    fn the_real_modal_form_reproduces_the_matrix_and_its_exponential() {
+        let (mut s, fit) = system();
+        s.damping = &s.stiffness * 1e-3;
+        let ss = assemble(&s, &fit, 0.5, 30.0, 1.2);
+        let m = real_modes(&ss.a, 1e8).expect("well conditioned");
+        let n = ss.len();
+        // L as a real block diagonal.
+        let mut l = DMatrix::<f64>::zeros(n, n);
+        for (&(o, w), b) in m.blocks.iter().zip(&m.matrices) {
+            for i in 0..w {
+                for j in 0..w {
+                    l[(o + i, o + j)] = b[2 * i + j];
+                }
+            }
+        }
+        let res = (&ss.a * &m.basis - &m.basis * &l).norm() / (ss.a.norm() * m.basis.norm());
+        assert!(res < 1e-13, "{res}");
+        let id = (&m.inverse * &m.basis - DMatrix::<f64>::identity(n, n)).norm();
+        assert!(id < 1e-12, "{id}");
+        // The roots are those of the unreduced eigenvalue solver.
+        let mut all: Vec<Complex64> = ss.eigenvalues();
+        for (&(_, w), b) in m.blocks.iter().zip(&m.matrices) {
+            let r = if w == 1 {
+                Complex64::new(b[0], 0.0)
+            } else {
+                Complex64::new(0.5 * (b[0] + b[3]), 0.5 * (b[2] - b[1]))
+            };
+            let k = all
+                .iter()
+                .position(|z| (z - r).norm() < 1e-9 * r.norm().max(1.0))
+                .expect("a root of A");
+            all.remove(k);
+        }
+        let h = 0.05;
+        let e = (&l * h).exp();
+        let phi = &m.basis * e * &m.inverse;
+        let err = (&phi - ss.transition(h)).norm() / ss.transition(h).norm();
+        assert!(err < 1e-12, "{err}");
     }
 }
