@@ -234,6 +234,12 @@ fn in_process(mdl: &Arc<OutOfPlaneModel>, case: Case, span: f64) -> Times {
             t = 0.195 + (i + 1) as f64 * H;
         }
     }
+    if let Some(oop) = m.out_of_plane() {
+        println!(
+            "(timed from t = {t:.3} s, the step {})",
+            if oop.is_modal() { "modal" } else { "dense" }
+        );
+    }
     let t0 = t;
     let steps = (span / H).round() as usize;
     let (start, cpu0) = (Instant::now(), cpu_seconds());

@@ -17,7 +17,7 @@ use foldingwing::fmu_model::FoldingWing;
 use foldingwing::model::params::Params;
 use foldingwing::structure::{WingOptions, WingStructure};
 use foldingwing::timedomain::database::{Database, DatabaseOptions};
-use foldingwing::timedomain::outofplane::{OutOfPlaneModel, Schedule, MODAL_MATCH};
+use foldingwing::timedomain::outofplane::{OutOfPlaneModel, Schedule};
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -147,12 +147,12 @@ fn the_undamped_structure_in_vacuum_keeps_its_energy_and_the_step_does_not_matte
             d / scale
         );
         // The 0.25 ms run turns modal after MODAL_AFTER steps: its
-        // transition matches the dense one to MODAL_MATCH (1e-8) of the
-        // largest entry; the dense runs agree to 1e-10.
-        assert!(
-            d <= 2.0 * MODAL_MATCH * scale,
-            "{name}: {d} against {scale}"
-        );
+        // transition matches the dense one to MODAL_MATCH of the
+        // largest entry per step, and its roots (Rayleigh quotients)
+        // differ from the dense step's in the last bits, a phase that
+        // grows over the undamped run (4e-9 of the largest state here);
+        // the dense runs agree to 1e-10.
+        assert!(d <= 1e-8 * scale, "{name}: {d} against {scale}");
     }
     for (name, m) in [("h = 1 ms", &a), ("h = 0.25 ms", &b), ("h = 4 ms", &c)] {
         let e = energy(m, &g);

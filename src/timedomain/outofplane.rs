@@ -319,9 +319,9 @@ enum Map {
         /// (first coordinate, size) per block.
         blocks: Vec<(usize, usize)>,
         /// exp(L_k h), row-major.
-        decay: Vec<[f64; 4]>,
+        decay: Vec<Vec<f64>>,
         /// int_0^h exp(L_k s) ds, row-major.
-        weight: Vec<[f64; 4]>,
+        weight: Vec<Vec<f64>>,
         /// V^-1 B (states x n).
         input: DMatrix<f64>,
     },
@@ -334,13 +334,15 @@ enum Map {
 /// every few steps.
 pub const MODAL_AFTER: u32 = 500;
 
-/// The modal step is used only if its transition `V exp(L h) V^-1`
-/// matches the dense exponential's to this fraction of the largest entry
-/// (both balanced): the eigenvectors of the lag roots, which come in
-/// clusters (each of Roger's roots once per coordinate), carry rounding
-/// of that order (measured 6e-9 on the default model in air, 2e-12 in
-/// vacuum; the outputs then differ by 1e-10 to 1e-9 from a dense run).
-pub const MODAL_MATCH: f64 = 1e-8;
+/// The modal step is used only if its transition `V exp(L h) V^-1` and
+/// input map match the dense exponential's to this fraction of the
+/// largest entry (both balanced; [`modal_matches`]). The lag roots come in
+/// clusters (each of Roger's roots once per coordinate) whose single
+/// eigenvectors carry rounding of 6e-9 on the default model in air; with
+/// the clusters as blocks on their refined invariant subspaces
+/// ([`real_modes`]) the two transitions agree to 2e-12 there
+/// (`examples/bench_fmu.rs`'s case, V = 250 m/s, rho = 1.1 kg/m3, h = 1 ms).
+pub const MODAL_MATCH: f64 = 1e-10;
 
 /// Largest condition number of the modal basis V for which a step is taken
 /// in modal coordinates (their rounding is about it times 1e-16); beyond
@@ -350,8 +352,8 @@ pub const MAX_MODAL_CONDITION: f64 = 1e7;
 /// A modal form with the blocks' exp(L_k h) and their integrals.
 struct ModalStep {
     modes: RealModes,
-    decay: Vec<[f64; 4]>,
-    weight: Vec<[f64; 4]>,
+    decay: Vec<Vec<f64>>,
+    weight: Vec<Vec<f64>>,
 }
 
 fn modal_step(modes: RealModes, h: f64) -> ModalStep {
@@ -382,18 +384,12 @@ fn modal_matches(
 ) -> bool {
     let modes = &m.modes;
     // V times a block diagonal (per block, row-major).
-    let times_blocks = |blocks: &[[f64; 4]]| {
+    let times_blocks = |blocks: &[Vec<f64>]| {
         let mut out = modes.basis.clone();
         for (&(o, size), e) in modes.blocks.iter().zip(blocks) {
-            if size == 1 {
-                out.column_mut(o).scale_mut(e[0]);
-            } else {
-                let (c0, c1) = (modes.basis.column(o), modes.basis.column(o + 1));
-                let n0 = c0 * e[0] + c1 * e[2];
-                let n1 = c0 * e[1] + c1 * e[3];
-                out.set_column(o, &n0);
-                out.set_column(o + 1, &n1);
-            }
+            let cols = modes.basis.columns(o, size);
+            let e = DMatrix::from_row_slice(size, size, e);
+            out.columns_mut(o, size).copy_from(&(cols * e));
         }
         out
     };
@@ -422,26 +418,45 @@ fn modal_matches(
     })
 }
 
-/// exp(L h) and int_0^h exp(L s) ds of one block of the modal form (size 1
-/// or 2, row-major): closed form for a size 1, else the top row of blocks
-/// of the exponential of `[[L h, I h], [0, 0]]` (4 x 4).
-fn block_step(l: &[f64; 4], size: usize, h: f64) -> ([f64; 4], [f64; 4]) {
+/// exp(L h) and int_0^h exp(L s) ds of one block of the modal form
+/// (size x size, row-major): closed form for a size 1, else the top row of
+/// blocks of the exponential of `[[L h, I h], [0, 0]]` (Van Loan 1978).
+fn block_step(l: &[f64], size: usize, h: f64) -> (Vec<f64>, Vec<f64>) {
     if size == 1 {
         let p = phi1(Complex64::new(l[0], 0.0), h).re;
-        return ([(l[0] * h).exp(), 0.0, 0.0, 0.0], [p, 0.0, 0.0, 0.0]);
+        return (vec![(l[0] * h).exp()], vec![p]);
     }
-    let mut aug = DMatrix::<f64>::zeros(4, 4);
-    for i in 0..2 {
-        for j in 0..2 {
-            aug[(i, j)] = l[2 * i + j] * h;
+    let mut aug = DMatrix::<f64>::zeros(2 * size, 2 * size);
+    for i in 0..size {
+        for j in 0..size {
+            aug[(i, j)] = l[size * i + j] * h;
         }
-        aug[(i, 2 + i)] = h;
+        aug[(i, size + i)] = h;
     }
     let e = exponential(&aug);
-    (
-        [e[(0, 0)], e[(0, 1)], e[(1, 0)], e[(1, 1)]],
-        [e[(0, 2)], e[(0, 3)], e[(1, 2)], e[(1, 3)]],
-    )
+    let part = |c0: usize| -> Vec<f64> {
+        (0..size * size)
+            .map(|k| e[(k / size, c0 + k % size)])
+            .collect()
+    };
+    (part(0), part(size))
+}
+
+/// `out = m v` for one block (size x size, row-major) of the modal step.
+fn block_times(m: &[f64], size: usize, v: &[f64], out: &mut [f64]) {
+    match size {
+        1 => out[0] = m[0] * v[0],
+        2 => {
+            out[0] = m[0] * v[0] + m[1] * v[1];
+            out[1] = m[2] * v[0] + m[3] * v[1];
+        }
+        _ => {
+            for (i, o) in out.iter_mut().enumerate() {
+                let row = &m[i * size..(i + 1) * size];
+                *o = row.iter().zip(v).map(|(a, b)| a * b).sum();
+            }
+        }
+    }
 }
 
 /// `(e^(lambda h) - 1) / lambda`, accurate for small `lambda h` (h at 0).
@@ -676,22 +691,19 @@ impl OutOfPlane {
                 if !reuse {
                     w.u.gemv(1.0, input, &w.g, 0.0);
                     for (&(o, size), p) in blocks.iter().zip(weight) {
-                        if size == 1 {
-                            w.gamma_g[o] = p[0] * w.u[o];
-                        } else {
-                            let (a, b) = (w.u[o], w.u[o + 1]);
-                            w.gamma_g[o] = p[0] * a + p[1] * b;
-                            w.gamma_g[o + 1] = p[2] * a + p[3] * b;
-                        }
+                        block_times(
+                            p,
+                            size,
+                            &w.u.as_slice()[o..o + size],
+                            &mut w.gamma_g.as_mut_slice()[o..o + size],
+                        );
                     }
                 }
                 for (&(o, size), d) in blocks.iter().zip(decay) {
-                    if size == 1 {
-                        w.next[o] = d[0] * state[o] + w.gamma_g[o];
-                    } else {
-                        let (a, b) = (state[o], state[o + 1]);
-                        w.next[o] = d[0] * a + d[1] * b + w.gamma_g[o];
-                        w.next[o + 1] = d[2] * a + d[3] * b + w.gamma_g[o + 1];
+                    let next = &mut w.next.as_mut_slice()[o..o + size];
+                    block_times(d, size, &state.as_slice()[o..o + size], next);
+                    for (v, g) in next.iter_mut().zip(&w.gamma_g.as_slice()[o..o + size]) {
+                        *v += g;
                     }
                 }
             }

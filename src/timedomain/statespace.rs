@@ -225,18 +225,24 @@ pub fn exponential(x: &DMatrix<f64>) -> DMatrix<f64> {
 }
 
 /// The real modal form of a real matrix A: `A = V L V^-1` to rounding,
-/// with V real and L block diagonal in blocks of 1 (a real root) or 2 (a
+/// with V real and L block diagonal in blocks of 1 (a real root), 2 (a
 /// conjugate pair, columns `(Re v, -Im v)` of V for the eigenvector v, so
-/// that `x = Re(v (a + i b))`). The blocks of L are the diagonal blocks of
-/// the computed `V^-1 A V` (Rayleigh quotients: consistent with V and
-/// V^-1, where the Schur form's roots are not, a phase drift over long
-/// runs otherwise); the rest of `V^-1 A V` is rounding.
+/// that `x = Re(v (a + i b))`) or k (a cluster of k real roots closer
+/// than [`CLUSTER`] relative, real or complex: Roger's lag roots, once
+/// per coordinate, which the aerodynamic coupling splits by parts in 1e6
+/// to 1e3, some into pairs with small imaginary parts; their
+/// single eigenvectors are ill-determined, to about eps ||A|| / gap, but
+/// together they span the cluster's invariant subspace to rounding). The
+/// blocks of L are the diagonal blocks of the computed `V^-1 A V`
+/// (Rayleigh quotients: consistent with V and V^-1, where the Schur
+/// form's roots are not, a phase drift over long runs otherwise); the
+/// rest of `V^-1 A V` is rounding.
 #[derive(Clone, Debug)]
 pub struct RealModes {
-    /// (first coordinate, size 1 or 2) of each block.
+    /// (first coordinate, size) of each block.
     pub blocks: Vec<(usize, usize)>,
-    /// Each block of L, row-major (`[l, 0, 0, 0]` for a size 1).
-    pub matrices: Vec<[f64; 4]>,
+    /// Each block of L (size x size), row-major.
+    pub matrices: Vec<Vec<f64>>,
     /// V (states x states): `x = V zeta`.
     pub basis: DMatrix<f64>,
     /// V^-1: `zeta = V^-1 x`.
@@ -248,6 +254,14 @@ pub struct RealModes {
     /// decomposed.
     pub scaling: Vec<f64>,
 }
+
+/// Roots closer than this, relative, share a block of the real
+/// modal form ([`RealModes`]).
+pub const CLUSTER: f64 = 1e-2;
+
+/// Passes of subspace iteration that refine a cluster's invariant
+/// subspace ([`real_modes`]).
+const REFINE_PASSES: usize = 3;
 
 /// The real modal form of `a` (see [`RealModes`]): balanced, then the real
 /// Schur form `Q T Q^T` (Francis' double-shift QR with a bounded number of
@@ -370,7 +384,66 @@ pub fn real_modes(a: &DMatrix<f64>, max_condition: f64) -> Option<RealModes> {
     if col != n {
         return None;
     }
-    let basis = &q * y_re;
+    // Roots closer than CLUSTER (relative; a conjugate pair by its root
+    // of positive imaginary part) form one block, chained: their columns
+    // are made adjacent, in the order of the first of each.
+    // (blocks[b] holds the eigenvector of wanted[b].)
+    let mut group: Vec<usize> = (0..blocks.len()).collect();
+    for a in 0..blocks.len() {
+        for b in a + 1..blocks.len() {
+            let (ra, rb) = (wanted[a].0, wanted[b].0);
+            if group[a] != group[b] && (ra - rb).norm() <= CLUSTER * ra.norm().max(rb.norm()) {
+                let (keep, gone) = (group[a].min(group[b]), group[a].max(group[b]));
+                group
+                    .iter_mut()
+                    .filter(|g| **g == gone)
+                    .for_each(|g| *g = keep);
+            }
+        }
+    }
+    let mut order = Vec::with_capacity(n);
+    let mut merged = Vec::with_capacity(blocks.len());
+    let mut members = Vec::with_capacity(blocks.len());
+    let mut taken = vec![false; blocks.len()];
+    for b in 0..blocks.len() {
+        if taken[b] {
+            continue;
+        }
+        let start = order.len();
+        let mut these = Vec::new();
+        for c in b..blocks.len() {
+            if !taken[c] && group[c] == group[b] {
+                taken[c] = true;
+                let (o, w) = blocks[c];
+                order.extend(o..o + w);
+                these.push(c);
+            }
+        }
+        merged.push((start, order.len() - start));
+        members.push(these);
+    }
+    let blocks = merged;
+    let y_re = y_re.select_columns(&order);
+    let mut basis = &q * y_re;
+    // A cluster's single eigenvectors carry rounding amplified by the
+    // small gaps inside it, along every other mode too: its invariant
+    // subspace is refined by subspace iteration with (A - mu I)^-1, mu the
+    // mean of its real parts (the other roots are at least ten times
+    // farther from mu than its own, so each pass divides their share by
+    // ten or more), orthonormalized each pass.
+    for (&(o, w), these) in blocks.iter().zip(&members) {
+        if these.len() < 2 {
+            continue;
+        }
+        let mu = these.iter().map(|&c| wanted[c].0.re).sum::<f64>() / these.len() as f64;
+        let shifted = (&ab - DMatrix::<f64>::identity(n, n) * mu).lu();
+        let mut y = basis.columns(o, w).into_owned();
+        for _ in 0..REFINE_PASSES {
+            y = shifted.solve(&y)?;
+            y = y.qr().q();
+        }
+        basis.columns_mut(o, w).copy_from(&y);
+    }
     let inverse = basis.clone().lu().try_inverse()?;
     let norm1 = |m: &DMatrix<f64>| {
         m.column_iter()
@@ -386,16 +459,9 @@ pub fn real_modes(a: &DMatrix<f64>, max_condition: f64) -> Option<RealModes> {
     let dot = |r: usize, c: usize| inverse.row(r).transpose().dot(&av.column(c));
     let matrices = blocks
         .iter()
-        .map(|&(o, w)| {
-            if w == 1 {
-                [dot(o, o), 0.0, 0.0, 0.0]
-            } else {
-                [dot(o, o), dot(o, o + 1), dot(o + 1, o), dot(o + 1, o + 1)]
-            }
-        })
+        .map(|&(o, w)| (0..w * w).map(|k| dot(o + k / w, o + k % w)).collect())
         .collect();
     // Undo the balancing: A = D Ab D^-1, so V = D Vb, V^-1 = Vb^-1 D^-1.
-    let mut basis = basis;
     let mut inverse = inverse;
     for (i, di) in d.iter().enumerate() {
         basis.row_mut(i).scale_mut(*di);
@@ -570,14 +636,9 @@ mod tests {
         assert!(res < 1e-13, "{res}");
         let id = (&m.inverse * &m.basis - DMatrix::<f64>::identity(n, n)).norm();
         assert!(id < 1e-12, "{id}");
-        // The roots are those of the unreduced eigenvalue solver.
+        // The roots of L are those of the unreduced eigenvalue solver.
         let mut all: Vec<Complex64> = ss.eigenvalues();
-        for (&(_, w), b) in m.blocks.iter().zip(&m.matrices) {
-            let r = if w == 1 {
-                Complex64::new(b[0], 0.0)
-            } else {
-                Complex64::new(0.5 * (b[0] + b[3]), 0.5 * (b[2] - b[1]))
-            };
+        for r in l.complex_eigenvalues().iter() {
             let k = all
                 .iter()
                 .position(|z| (z - r).norm() < 1e-9 * r.norm().max(1.0))
