@@ -10,6 +10,8 @@
 //!   and it decays at 0.95 and grows at 1.05 of that model's flutter speed
 //!   (sigma, the real part of an eigenvalue, 1/s, is what is printed).
 
+mod common;
+
 use foldingwing::aero::MeshOptions;
 use foldingwing::fmi::{Fmi2Model, InstantiateContext, LogCategory, VecLogger};
 use foldingwing::fmu_model::variables::vr;
@@ -667,4 +669,59 @@ fn the_state_restores_bit_for_bit_across_the_switch_to_the_modal_step() {
         }
         assert!(a.out_of_plane().unwrap().is_modal());
     }
+}
+
+/// On the shipped database at the deployed schedule (V = 250 m/s,
+/// rho = 1.1 kg/m3, 1 ms, `bench_fmu`'s case): the Taylor-16 exponential
+/// agrees with nalgebra's Padé exponential, and the real modal form, with
+/// Roger's lag clusters as blocks, reproduces that exponential
+/// (V exp(L h) V^-1) to rounding, so the modal step is the dense one.
+#[test]
+fn on_the_shipped_database_the_modal_form_reproduces_the_pade_exponential() {
+    use foldingwing::timedomain::statespace::{balance, exponential, real_modes};
+    let Some(dir) = common::aero_resources() else {
+        return;
+    };
+    let db = Database::read(&dir.join(foldingwing::timedomain::database::FILE_NAME)).unwrap();
+    let p = Params::default();
+    let st = WingStructure::new(&p, &WingOptions::default()).unwrap();
+    let mdl = OutOfPlaneModel::new(st, Arc::new(db)).unwrap();
+    let s = Schedule {
+        theta1: p.lock_theta1,
+        phi: p.lock_phi,
+        speed: 250.0,
+        density: 1.1,
+        sound_speed: 340.29,
+    };
+    let (ss, _) = mdl.state_space(&s).unwrap();
+    let (n, h) = (ss.len(), 1e-3);
+    let mut ab = &ss.a * h;
+    let d = balance(&mut ab);
+    let pade = ab.clone().exp();
+    let top = pade.amax();
+    let taylor = (exponential(&ab) - &pade).amax() / top;
+    let m = real_modes(&ss.a, 1e7).expect("a well-conditioned modal form");
+    let mut l = DMatrix::<f64>::zeros(n, n);
+    for (&(o, w), b) in m.blocks.iter().zip(&m.matrices) {
+        for i in 0..w {
+            for j in 0..w {
+                l[(o + i, o + j)] = b[w * i + j] * h;
+            }
+        }
+    }
+    // In the balanced coordinates: V_b = D^-1 V.
+    let (mut vb, mut vbi) = (m.basis.clone(), m.inverse.clone());
+    for i in 0..n {
+        vb.row_mut(i).scale_mut(1.0 / d[i]);
+        vbi.column_mut(i).scale_mut(d[i]);
+    }
+    let modal = (&vb * l.exp() * &vbi - &pade).amax() / top;
+    let largest = m.blocks.iter().map(|b| b.1).max().unwrap();
+    println!(
+        "{n} states, {} blocks (largest {largest}), condition {:.1e}: Taylor-16 against Padé {taylor:.1e}, modal against Padé {modal:.1e} of the largest entry",
+        m.blocks.len(),
+        m.condition
+    );
+    assert!(taylor < 1e-10, "{taylor}");
+    assert!(modal < 1e-10, "{modal}");
 }

@@ -338,10 +338,11 @@ pub const MODAL_AFTER: u32 = 500;
 /// input map match the dense exponential's to this fraction of the
 /// largest entry (both balanced; [`modal_matches`]). The lag roots come in
 /// clusters (each of Roger's roots once per coordinate) whose single
-/// eigenvectors carry rounding of 6e-9 on the default model in air; with
-/// the clusters as blocks on their refined invariant subspaces
-/// ([`real_modes`]) the two transitions agree to 2e-12 there
-/// (`examples/bench_fmu.rs`'s case, V = 250 m/s, rho = 1.1 kg/m3, h = 1 ms).
+/// eigenvectors do not pass it in air; with the clusters as blocks on
+/// their refined invariant subspaces ([`real_modes`]) the modal
+/// transition is within 2.2e-12 of the Padé exponential at the deployed
+/// schedule (`tests/fmu_timedomain.rs`,
+/// `on_the_shipped_database_the_modal_form_reproduces_the_pade_exponential`).
 pub const MODAL_MATCH: f64 = 1e-10;
 
 /// Largest condition number of the modal basis V for which a step is taken
