@@ -711,9 +711,9 @@ fn on_the_shipped_database_the_modal_form_reproduces_the_pade_exponential() {
     }
     // In the balanced coordinates: V_b = D^-1 V.
     let (mut vb, mut vbi) = (m.basis.clone(), m.inverse.clone());
-    for i in 0..n {
-        vb.row_mut(i).scale_mut(1.0 / d[i]);
-        vbi.column_mut(i).scale_mut(d[i]);
+    for (i, di) in d.iter().enumerate() {
+        vb.row_mut(i).scale_mut(1.0 / di);
+        vbi.column_mut(i).scale_mut(*di);
     }
     let modal = (&vb * l.exp() * &vbi - &pade).amax() / top;
     let largest = m.blocks.iter().map(|b| b.1).max().unwrap();
