@@ -725,3 +725,39 @@ fn on_the_shipped_database_the_modal_form_reproduces_the_pade_exponential() {
     assert!(taylor < 1e-10, "{taylor}");
     assert!(modal < 1e-10, "{modal}");
 }
+
+/// A modal step reused within the schedule tolerance (V moved by less
+/// than it) stays modal, and a state saved then continues bit for bit in
+/// another instance: the stored modal coordinates are read in the same
+/// basis.
+#[test]
+fn a_state_saved_while_a_modal_step_serves_within_the_tolerance_restores_bit_for_bit() {
+    use foldingwing::timedomain::outofplane::MODAL_AFTER;
+    let p = Params::default();
+    let mut m = deployed(&p);
+    m.set_real(vr::V, 200.0);
+    m.set_real(vr::RHO, 0.0);
+    m.set_real(vr::BODY_ACCEL_Z, 50.0);
+    m.set_real(vr::SCHEDULE_TOLERANCE, 0.01);
+    let h = 1e-3;
+    let mut t = m.time();
+    for _ in 0..MODAL_AFTER as usize + 5 {
+        m.do_step(t, h, &mut VecLogger::default()).unwrap();
+        t += h;
+    }
+    assert!(m.out_of_plane().unwrap().is_modal());
+    m.set_real(vr::V, 200.5);
+    m.do_step(t, h, &mut VecLogger::default()).unwrap();
+    t += h;
+    assert!(m.out_of_plane().unwrap().is_modal());
+    let saved = m.serialize();
+    let mut b = deployed(&p);
+    b.deserialize(&saved).unwrap();
+    for k in 0..20 {
+        m.do_step(t, h, &mut VecLogger::default()).unwrap();
+        b.do_step(t, h, &mut VecLogger::default()).unwrap();
+        t += h;
+        assert_eq!(probes(&mut m), probes(&mut b), "{k} steps on");
+    }
+    assert_eq!(m.out_of_plane().unwrap().x(), b.out_of_plane().unwrap().x());
+}

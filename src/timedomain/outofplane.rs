@@ -624,8 +624,12 @@ impl OutOfPlane {
             }
             None => (true, false),
         };
+        // Once at MODAL_AFTER the count stays there while the step serves
+        // (a modal step reused within the schedule tolerance stays modal,
+        // and its key says so: a restore recomputes it modal).
         let repeats = match &self.step {
             Some(st) if exact => (st.repeats + 1).min(MODAL_AFTER),
+            Some(st) if !fresh && st.repeats >= MODAL_AFTER => st.repeats,
             _ => 0,
         };
         let upgrade = !fresh
