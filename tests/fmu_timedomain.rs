@@ -10,6 +10,8 @@
 //!   and it decays at 0.95 and grows at 1.05 of that model's flutter speed
 //!   (sigma, the real part of an eigenvalue, 1/s, is what is printed).
 
+mod common;
+
 use foldingwing::aero::MeshOptions;
 use foldingwing::fmi::{Fmi2Model, InstantiateContext, LogCategory, VecLogger};
 use foldingwing::fmu_model::variables::vr;
@@ -86,8 +88,9 @@ fn energy(m: &FoldingWing, g: &nalgebra::DVector<f64>) -> f64 {
     let n = st.len();
     let k = st.stiffness(PI);
     let qs = k.clone().lu().solve(g).unwrap();
-    let q = oop.x.rows(0, n) - qs;
-    let qd = oop.x.rows(n, n);
+    let q = oop.x().rows(0, n) - qs;
+    let x = oop.x();
+    let qd = x.rows(n, n);
     0.5 * (qd.transpose() * st.mass() * qd)[(0, 0)] + 0.5 * (q.transpose() * &k * &q)[(0, 0)]
 }
 
@@ -138,14 +141,20 @@ fn the_undamped_structure_in_vacuum_keeps_its_energy_and_the_step_does_not_matte
         energy(&m, &g)
     };
     assert!(e0 > 0.0);
-    let scale = a.out_of_plane().unwrap().x.amax();
+    let scale = a.out_of_plane().unwrap().x().amax();
     for (name, m) in [("h = 0.25 ms", &b), ("h = 4 ms", &c)] {
-        let d = (&m.out_of_plane().unwrap().x - &a.out_of_plane().unwrap().x).amax();
+        let d = (m.out_of_plane().unwrap().x() - a.out_of_plane().unwrap().x()).amax();
         println!(
             "{name}: largest state difference from h = 1 ms {:.2e} of the largest state",
             d / scale
         );
-        assert!(d <= 1e-9 * scale, "{name}: {d} against {scale}");
+        // The 0.25 ms run turns modal after MODAL_AFTER steps: its
+        // transition matches the dense one to MODAL_MATCH of the
+        // largest entry per step, and its roots (Rayleigh quotients)
+        // differ from the dense step's in the last bits, a phase that
+        // grows over the undamped run (4e-9 of the largest state here);
+        // the dense runs agree to 1e-10.
+        assert!(d <= 1e-8 * scale, "{name}: {d} against {scale}");
     }
     for (name, m) in [("h = 1 ms", &a), ("h = 0.25 ms", &b), ("h = 4 ms", &c)] {
         let e = energy(m, &g);
@@ -154,7 +163,7 @@ fn the_undamped_structure_in_vacuum_keeps_its_energy_and_the_step_does_not_matte
     }
     // The inner plate's 10 g load pushes the wing along -z: the tip
     // moves against the specific force.
-    assert!(a.out_of_plane().unwrap().x.iter().all(|v| v.is_finite()));
+    assert!(a.out_of_plane().unwrap().x().iter().all(|v| v.is_finite()));
 }
 
 /// Matrix pencil (Hua & Sarkar 1990) on samples `y` at step `h`, of the
@@ -349,7 +358,7 @@ fn the_state_restores_the_out_of_plane_states_bit_for_bit() {
     b.deserialize(&saved).unwrap();
     b.do_step(t + 1e-3, 1e-3, &mut VecLogger::default())
         .unwrap();
-    assert_eq!(a.out_of_plane().unwrap().x, b.out_of_plane().unwrap().x);
+    assert_eq!(a.out_of_plane().unwrap().x(), b.out_of_plane().unwrap().x());
     assert!(a.get_real(vr::ALPHA1) != 0.0);
     // An instance without the model refuses those states.
     let mut c = FoldingWing::instantiate(&InstantiateContext::default()).unwrap();
@@ -384,7 +393,7 @@ fn a_held_incidence_settles_on_the_static_aeroelastic_solution_and_the_root_carr
     // deflection are zero (x_L' = R x_L + E q' with q' = 0).
     let k = mdl.structure.stiffness(PI) - &aero.a0 * qd;
     let qs = k.lu().solve(&(&extras.f_alpha * (qd * alpha))).unwrap();
-    let q = oop.x.rows(0, n).into_owned();
+    let q = oop.x().rows(0, n).into_owned();
     let err = (&q - &qs).amax() / qs.amax();
     let lift = qd * ((&extras.a0 * &qs)[0] + extras.y_alpha[0] * alpha);
     let fmu_lift = m.get_real(vr::AERO_LIFT);
@@ -532,7 +541,7 @@ fn a_state_taken_with_lagging_caches_continues_bit_for_bit_with_the_schedule_tol
         t += h;
         assert_eq!(m.get_real(vr::AERO_LIFT), b.get_real(vr::AERO_LIFT));
     }
-    assert_eq!(m.out_of_plane().unwrap().x, b.out_of_plane().unwrap().x);
+    assert_eq!(m.out_of_plane().unwrap().x(), b.out_of_plane().unwrap().x());
 }
 
 #[test]
@@ -555,4 +564,200 @@ fn entering_the_transonic_band_is_logged_once_per_crossing() {
     assert_eq!(count(&mut m, 350.0, &mut t), 0); // still inside
     assert_eq!(count(&mut m, 450.0, &mut t), 0); // M 1.32: left
     assert_eq!(count(&mut m, 400.0, &mut t), 1); // M 1.18: entered again
+}
+
+/// Outputs of `m` that the modal step must reproduce (those that a
+/// uniform load normal to the wing excites).
+fn probes(m: &mut FoldingWing) -> [f64; 4] {
+    [
+        vr::TIP_DEFLECTION,
+        vr::ROOT_FORCE_Z,
+        vr::ROOT_MOMENT_X,
+        vr::ROOT_BENDING_MOMENT,
+    ]
+    .map(|r| m.get_real(r))
+}
+
+/// With the inputs held, after MODAL_AFTER steps with the same schedule
+/// the step turns modal (a 2 x 2 product per pair of states): it
+/// continues the dense exponential's trajectory to rounding. The reference
+/// stays dense: V moves by one part in 2^52 every step, within a schedule
+/// tolerance of 1e-12, so the step is reused but never repeats exactly.
+/// At 200 m/s in vacuum (the lag roots at -beta V / b; the coarse model's
+/// eigenvectors in air do not pass the modal gate, the default model's
+/// do: `bench_fmu` compares that case with a dense reference).
+#[test]
+fn the_modal_step_continues_the_dense_one() {
+    use foldingwing::timedomain::outofplane::MODAL_AFTER;
+    let p = Params::default();
+    let start = deployed(&p);
+    let h = 1e-3;
+    let setup = |m: &mut FoldingWing| {
+        m.set_real(vr::V, 200.0);
+        m.set_real(vr::RHO, 0.0);
+        m.set_real(vr::ALPHA, 0.02);
+        m.set_real(vr::BODY_ACCEL_Z, 50.0);
+    };
+    let mut a = start.clone();
+    let mut b = start.clone();
+    setup(&mut a);
+    setup(&mut b);
+    a.set_real(vr::SCHEDULE_TOLERANCE, 0.0);
+    b.set_real(vr::SCHEDULE_TOLERANCE, 1e-12);
+    let mut t = a.time();
+    let steps = MODAL_AFTER as usize + 300;
+    let mut worst = [0.0f64; 4];
+    let mut scale = [0.0f64; 4];
+    for i in 0..steps {
+        b.set_real(vr::V, 200.0 * (1.0 + f64::EPSILON * (i % 2) as f64));
+        a.do_step(t, h, &mut VecLogger::default()).unwrap();
+        b.do_step(t, h, &mut VecLogger::default()).unwrap();
+        t += h;
+        let (ya, yb) = (probes(&mut a), probes(&mut b));
+        for k in 0..4 {
+            worst[k] = worst[k].max((ya[k] - yb[k]).abs());
+            scale[k] = scale[k].max(yb[k].abs());
+        }
+    }
+    assert!(a.out_of_plane().unwrap().is_modal());
+    assert!(!b.out_of_plane().unwrap().is_modal());
+    let rel: Vec<f64> = worst.iter().zip(&scale).map(|(w, s)| w / s).collect();
+    let shown: Vec<String> = rel.iter().map(|e| format!("{e:.1e}")).collect();
+    println!(
+        "modal against dense over {steps} steps (tip.deflection, root.force_z, root.moment_x, root.bending_moment): {}",
+        shown.join(", ")
+    );
+    assert!(rel.iter().all(|&e| e < 1e-8), "{rel:?}");
+}
+
+/// A state saved just before the switch to the modal step, and one after
+/// it, continue bit for bit in other instances, as the original did.
+#[test]
+fn the_state_restores_bit_for_bit_across_the_switch_to_the_modal_step() {
+    use foldingwing::timedomain::outofplane::MODAL_AFTER;
+    let p = Params::default();
+    let mut m = deployed(&p);
+    m.set_real(vr::V, 200.0);
+    m.set_real(vr::RHO, 0.0);
+    m.set_real(vr::BODY_ACCEL_Z, 50.0);
+    let h = 1e-3;
+    let mut t = m.time();
+    let (before, after) = (MODAL_AFTER as usize - 2, MODAL_AFTER as usize + 5);
+    let mut saved = Vec::new();
+    let mut original = Vec::new();
+    for i in 0..MODAL_AFTER as usize + 40 {
+        if i == before || i == after {
+            saved.push((i, t, m.serialize()));
+        }
+        m.do_step(t, h, &mut VecLogger::default()).unwrap();
+        t += h;
+        original.push(probes(&mut m));
+    }
+    assert!(m.out_of_plane().unwrap().is_modal());
+    for (i0, t_saved, bytes) in saved {
+        let mut a = deployed(&p);
+        a.deserialize(&bytes).unwrap();
+        let mut b = a.clone();
+        let mut t = t_saved;
+        for k in 0..30 {
+            a.do_step(t, h, &mut VecLogger::default()).unwrap();
+            b.do_step(t, h, &mut VecLogger::default()).unwrap();
+            t += h;
+            let y = probes(&mut a);
+            assert_eq!(y, original[i0 + k], "saved at step {i0}, {k} steps on");
+            assert_eq!(y, probes(&mut b));
+        }
+        assert!(a.out_of_plane().unwrap().is_modal());
+    }
+}
+
+/// On the shipped database at the deployed schedule (V = 250 m/s,
+/// rho = 1.1 kg/m3, 1 ms, `bench_fmu`'s case): the Taylor-16 exponential
+/// agrees with nalgebra's Padé exponential, and the real modal form, with
+/// Roger's lag clusters as blocks, reproduces that exponential
+/// (V exp(L h) V^-1) to rounding, so the modal step is the dense one.
+#[test]
+fn on_the_shipped_database_the_modal_form_reproduces_the_pade_exponential() {
+    use foldingwing::timedomain::statespace::{balance, exponential, real_modes};
+    let Some(dir) = common::aero_resources() else {
+        return;
+    };
+    let db = Database::read(&dir.join(foldingwing::timedomain::database::FILE_NAME)).unwrap();
+    let p = Params::default();
+    let st = WingStructure::new(&p, &WingOptions::default()).unwrap();
+    let mdl = OutOfPlaneModel::new(st, Arc::new(db)).unwrap();
+    let s = Schedule {
+        theta1: p.lock_theta1,
+        phi: p.lock_phi,
+        speed: 250.0,
+        density: 1.1,
+        sound_speed: 340.29,
+    };
+    let (ss, _) = mdl.state_space(&s).unwrap();
+    let (n, h) = (ss.len(), 1e-3);
+    let mut ab = &ss.a * h;
+    let d = balance(&mut ab);
+    let pade = ab.clone().exp();
+    let top = pade.amax();
+    let taylor = (exponential(&ab) - &pade).amax() / top;
+    let m = real_modes(&ss.a, 1e7).expect("a well-conditioned modal form");
+    let mut l = DMatrix::<f64>::zeros(n, n);
+    for (&(o, w), b) in m.blocks.iter().zip(&m.matrices) {
+        for i in 0..w {
+            for j in 0..w {
+                l[(o + i, o + j)] = b[w * i + j] * h;
+            }
+        }
+    }
+    // In the balanced coordinates: V_b = D^-1 V.
+    let (mut vb, mut vbi) = (m.basis.clone(), m.inverse.clone());
+    for (i, di) in d.iter().enumerate() {
+        vb.row_mut(i).scale_mut(1.0 / di);
+        vbi.column_mut(i).scale_mut(*di);
+    }
+    let modal = (&vb * l.exp() * &vbi - &pade).amax() / top;
+    let largest = m.blocks.iter().map(|b| b.1).max().unwrap();
+    println!(
+        "{n} states, {} blocks (largest {largest}), condition {:.1e}: Taylor-16 against Padé {taylor:.1e}, modal against Padé {modal:.1e} of the largest entry",
+        m.blocks.len(),
+        m.condition
+    );
+    assert!(taylor < 1e-10, "{taylor}");
+    assert!(modal < 1e-10, "{modal}");
+}
+
+/// A modal step reused within the schedule tolerance (V moved by less
+/// than it) stays modal, and a state saved then continues bit for bit in
+/// another instance: the stored modal coordinates are read in the same
+/// basis.
+#[test]
+fn a_state_saved_while_a_modal_step_serves_within_the_tolerance_restores_bit_for_bit() {
+    use foldingwing::timedomain::outofplane::MODAL_AFTER;
+    let p = Params::default();
+    let mut m = deployed(&p);
+    m.set_real(vr::V, 200.0);
+    m.set_real(vr::RHO, 0.0);
+    m.set_real(vr::BODY_ACCEL_Z, 50.0);
+    m.set_real(vr::SCHEDULE_TOLERANCE, 0.01);
+    let h = 1e-3;
+    let mut t = m.time();
+    for _ in 0..MODAL_AFTER as usize + 5 {
+        m.do_step(t, h, &mut VecLogger::default()).unwrap();
+        t += h;
+    }
+    assert!(m.out_of_plane().unwrap().is_modal());
+    m.set_real(vr::V, 200.5);
+    m.do_step(t, h, &mut VecLogger::default()).unwrap();
+    t += h;
+    assert!(m.out_of_plane().unwrap().is_modal());
+    let saved = m.serialize();
+    let mut b = deployed(&p);
+    b.deserialize(&saved).unwrap();
+    for k in 0..20 {
+        m.do_step(t, h, &mut VecLogger::default()).unwrap();
+        b.do_step(t, h, &mut VecLogger::default()).unwrap();
+        t += h;
+        assert_eq!(probes(&mut m), probes(&mut b), "{k} steps on");
+    }
+    assert_eq!(m.out_of_plane().unwrap().x(), b.out_of_plane().unwrap().x());
 }
