@@ -98,6 +98,56 @@ fn cycles_do_not_grow_the_process(aero: Option<&Options>, warm_up: usize, cycles
     );
 }
 
+/// Whether a file named `libfoldingwing.so` is mapped into this process.
+fn library_mapped() -> bool {
+    std::fs::read_to_string("/proc/self/maps")
+        .expect("/proc/self/maps")
+        .lines()
+        .any(|l| l.ends_with("/libfoldingwing.so"))
+}
+
+/// Loads the library, runs a cycle with the aeroelastic model (which fills
+/// the process-wide caches of the database and the structure, some 28 MB),
+/// unloads it, `loads` times: a host that loads the FMU afresh for every
+/// simulation (fmpy's `simulate_fmu`) must not lose the caches at each
+/// unload. The library empties them in its ELF destructor; before it did,
+/// valgrind reported them lost at `dlclose` and the process grew by their
+/// size per load.
+fn reloads_do_not_grow_the_process(options: &foldingwing::master::Options, loads: usize) {
+    let life = |i: usize| {
+        let fmu = common::load();
+        cycle(&fmu, Some(options), i);
+        drop(fmu);
+        !library_mapped()
+    };
+    // Warm-up: the allocator's arenas and the loader's own bookkeeping.
+    let mut unloaded = life(0) & life(1);
+    let before = resident_bytes();
+    for i in 0..loads {
+        unloaded &= life(i + 2);
+    }
+    let after = resident_bytes();
+    let growth = after.saturating_sub(before);
+    eprintln!(
+        "library loaded and unloaded {loads} times with the aeroelastic model: RSS before {before} B, \
+         after {after} B, growth {growth} B (unmapped at each unload: {unloaded})"
+    );
+    if !unloaded {
+        // The loader kept the library (a thread-local destructor pins it,
+        // say): then its caches are still reachable, and nothing is lost.
+        eprintln!("NOTE: the loader did not unmap libfoldingwing.so; the reload check is moot");
+    }
+    // The caches are some 28 MB: lost at every unload (without the
+    // destructor, 8 loads grew the process by 218 MB). With them emptied
+    // the process grows by some 6 MB over the first loads and then no more
+    // (24 loads: 6.2 MB): the allocator's arenas, not a loss per load.
+    assert!(
+        growth < 16 * 1024 * 1024,
+        "the process grew by {growth} bytes over {loads} loads ({} B per load)",
+        growth / loads
+    );
+}
+
 #[test]
 fn ten_thousand_instance_cycles_do_not_grow_the_process() {
     cycles_do_not_grow_the_process(None, 500, 10_000);
@@ -105,6 +155,7 @@ fn ten_thousand_instance_cycles_do_not_grow_the_process() {
     // computes a step's exponential (the ignored test below runs 10,000).
     if let Some(options) = common::aero_options() {
         cycles_do_not_grow_the_process(Some(&options), 200, 500);
+        reloads_do_not_grow_the_process(&options, 12);
     }
 }
 

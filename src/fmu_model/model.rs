@@ -179,6 +179,32 @@ fn model_cache() -> &'static Mutex<HashMap<u64, Arc<OutOfPlaneModel>>> {
     CACHE.get_or_init(|| Mutex::new(HashMap::new()))
 }
 
+/// Empties this process's caches of models and databases (what no live
+/// instance holds is freed). Runs when the shared library is unloaded
+/// ([`RELEASE_AT_UNLOAD`]): a host that loads the FMU afresh for every
+/// simulation (fmpy's `simulate_fmu` does, from a new folder each time)
+/// would otherwise lose the 28 MB of the database and structure at each
+/// unload, where valgrind reports them definitely lost. Skips a cache that
+/// another thread holds at that moment.
+pub fn release_caches() {
+    if let Ok(mut cache) = model_cache().try_lock() {
+        drop(std::mem::take(&mut *cache));
+    }
+    crate::timedomain::database::release_memory_cache();
+}
+
+extern "C" fn release_caches_at_unload() {
+    // Nothing may unwind out of a destructor the loader calls.
+    let _ = std::panic::catch_unwind(release_caches);
+}
+
+/// [`release_caches`] in the ELF destructors: the loader calls it at
+/// `dlclose` of the shared library (and at exit).
+#[cfg(all(feature = "fmi-export", target_os = "linux"))]
+#[used]
+#[link_section = ".fini_array"]
+pub static RELEASE_AT_UNLOAD: extern "C" fn() = release_caches_at_unload;
+
 /// The hash of the parameters that shape the structure and the database.
 fn shaping(p: &Params) -> u64 {
     shape_hash(p, &DatabaseOptions::for_params(p))

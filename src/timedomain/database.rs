@@ -1351,6 +1351,16 @@ fn memory_cache() -> &'static Cache {
     CACHE.get_or_init(|| Mutex::new(HashMap::new()))
 }
 
+/// Empties the in-memory cache: a database no instance holds any more is
+/// freed (instances keep theirs: they hold an `Arc`). Skipped if another
+/// thread holds the cache right now or one panicked holding it (this runs
+/// when the library is unloaded, where waiting could hang the host).
+pub fn release_memory_cache() {
+    if let Ok(mut cache) = memory_cache().try_lock() {
+        drop(std::mem::take(&mut *cache));
+    }
+}
+
 /// The database an instance with parameters `p` uses: from the in-memory
 /// cache, else `resource_dir/aero.db` if its hash matches, else the disk
 /// cache (`cache_dir()/aero-<hash>.db`), else built (logging progress
