@@ -106,44 +106,73 @@ fn library_mapped() -> bool {
         .any(|l| l.ends_with("/libfoldingwing.so"))
 }
 
+/// glibc's `struct mallinfo2` (glibc 2.33 and later).
+#[repr(C)]
+struct MallInfo2 {
+    arena: usize,
+    ordblks: usize,
+    smblks: usize,
+    hblks: usize,
+    hblkhd: usize,
+    usmblks: usize,
+    fsmblks: usize,
+    uordblks: usize,
+    fordblks: usize,
+    keepcost: usize,
+}
+
+extern "C" {
+    fn mallinfo2() -> MallInfo2;
+}
+
+/// Bytes the C heap has handed out and not had back (blocks in use in the
+/// arenas plus mmapped blocks). The library allocates with the same
+/// malloc. Unlike the resident set, this does not depend on when the
+/// allocator returns freed memory to the system (glibc raises its mmap
+/// threshold after a large block is freed: later ones then stay resident).
+fn heap_in_use() -> usize {
+    // SAFETY: mallinfo2 takes no arguments and returns a plain struct.
+    let m = unsafe { mallinfo2() };
+    m.uordblks + m.hblkhd
+}
+
 /// Loads the library, runs a cycle with the aeroelastic model (which fills
 /// the process-wide caches of the database and the structure, some 28 MB),
 /// unloads it, `loads` times: a host that loads the FMU afresh for every
 /// simulation (fmpy's `simulate_fmu`) must not lose the caches at each
 /// unload. The library empties them in its ELF destructor; before it did,
-/// valgrind reported them lost at `dlclose` and the process grew by their
+/// valgrind reported them lost at `dlclose` and the heap grew by their
 /// size per load.
-fn reloads_do_not_grow_the_process(options: &foldingwing::master::Options, loads: usize) {
+fn reloads_do_not_grow_the_heap(options: &foldingwing::master::Options, loads: usize) {
     let life = |i: usize| {
         let fmu = common::load();
         cycle(&fmu, Some(options), i);
         drop(fmu);
         !library_mapped()
     };
-    // Warm-up: the allocator's arenas and the loader's own bookkeeping.
+    // Warm-up: the loader's and the std's lazy buffers.
     let mut unloaded = life(0) & life(1);
-    let before = resident_bytes();
+    let (heap_before, rss_before) = (heap_in_use(), resident_bytes());
     for i in 0..loads {
         unloaded &= life(i + 2);
     }
-    let after = resident_bytes();
-    let growth = after.saturating_sub(before);
+    let (heap_after, rss_after) = (heap_in_use(), resident_bytes());
+    let growth = heap_after.saturating_sub(heap_before);
     eprintln!(
-        "library loaded and unloaded {loads} times with the aeroelastic model: RSS before {before} B, \
-         after {after} B, growth {growth} B (unmapped at each unload: {unloaded})"
+        "library loaded and unloaded {loads} times with the aeroelastic model: heap in use before \
+         {heap_before} B, after {heap_after} B, growth {growth} B (RSS {rss_before} B, then \
+         {rss_after} B; unmapped at each unload: {unloaded})"
     );
     if !unloaded {
         // The loader kept the library (a thread-local destructor pins it,
         // say): then its caches are still reachable, and nothing is lost.
         eprintln!("NOTE: the loader did not unmap libfoldingwing.so; the reload check is moot");
     }
-    // The caches are some 28 MB: lost at every unload (without the
-    // destructor, 8 loads grew the process by 218 MB). With them emptied
-    // the process grows by some 6 MB over the first loads and then no more
-    // (24 loads: 6.2 MB): the allocator's arenas, not a loss per load.
+    // The caches are some 28 MB, lost at every unload without the
+    // destructor (8 loads grew the process by 218 MB).
     assert!(
-        growth < 16 * 1024 * 1024,
-        "the process grew by {growth} bytes over {loads} loads ({} B per load)",
+        growth < 1024 * 1024,
+        "the heap grew by {growth} bytes over {loads} loads ({} B per load)",
         growth / loads
     );
 }
@@ -155,7 +184,7 @@ fn ten_thousand_instance_cycles_do_not_grow_the_process() {
     // computes a step's exponential (the ignored test below runs 10,000).
     if let Some(options) = common::aero_options() {
         cycles_do_not_grow_the_process(Some(&options), 200, 500);
-        reloads_do_not_grow_the_process(&options, 12);
+        reloads_do_not_grow_the_heap(&options, 12);
     }
 }
 
