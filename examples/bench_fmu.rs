@@ -22,6 +22,11 @@
 //! same cases run in-process through the model trait with that database,
 //! exact schedule, for the state count's effect.
 //!
+//! `FOLDWING_BENCH_CASES=constant` (a substring of the names) runs only
+//! those cases; `FOLDWING_BENCH_TOLERANCES=0.01,0.1` runs those schedule
+//! tolerances instead of 0 and the default (in-process: the first of
+//! them instead of 0).
+//!
 //! Each is timed with the out-of-plane aeroelastic model and without it
 //! (`aeroelastic.enabled = false`, the deployment core alone: the baseline,
 //! measured in the same run). Accuracy: the same run at 0.1 ms steps, exact
@@ -219,7 +224,12 @@ fn in_process(mdl: &Arc<OutOfPlaneModel>, case: Case, span: f64) -> Times {
     m.set_real(vr::V, 250.0);
     m.set_real(vr::RHO, 1.1);
     m.set_real(vr::ALPHA, 0.02);
-    m.set_real(vr::SCHEDULE_TOLERANCE, 0.0);
+    // The first of FOLDWING_BENCH_TOLERANCES, else the exact schedule.
+    let tolerance = std::env::var("FOLDWING_BENCH_TOLERANCES")
+        .ok()
+        .and_then(|v| v.split(',').next()?.trim().parse().ok())
+        .unwrap_or(0.0);
+    m.set_real(vr::SCHEDULE_TOLERANCE, tolerance);
     m.exit_initialization(&mut NullLogger).unwrap();
     let mut t = 0.0;
     if case != Case::Deploying {
@@ -358,7 +368,7 @@ fn main() -> Result<(), Error> {
         }
         return Ok(());
     }
-    let default_tol = 0.01;
+    let default_tol = foldingwing::fmu_model::variables::SCHEDULE_TOLERANCE;
     for (case, name, span) in [
         (Case::Constant, "deployed, constant inputs", span),
         (
@@ -382,7 +392,13 @@ fn main() -> Result<(), Error> {
         let reference_span = span.min(0.2);
         let (_, fine) = run(&fmu, case, true, 0.0, H / 10.0, reference_span, true)?;
         let mut rows = Vec::new();
-        for tol in [0.0, default_tol] {
+        // FOLDWING_BENCH_TOLERANCES=0.01,0.03 (comma-separated) runs those
+        // schedule tolerances instead of 0 and the default.
+        let tolerances: Vec<f64> = std::env::var("FOLDWING_BENCH_TOLERANCES")
+            .ok()
+            .map(|v| v.split(',').filter_map(|t| t.trim().parse().ok()).collect())
+            .unwrap_or_else(|| vec![0.0, default_tol]);
+        for tol in tolerances {
             if case == Case::Constant && tol != 0.0 {
                 continue;
             }

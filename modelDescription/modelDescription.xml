@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table by `cargo run -p model-description`: do not edit by hand. -->
-<fmiModelDescription fmiVersion="2.0" modelName="FoldingWing" guid="{915bd597-07bc-7f59-e2d5-d3573a505bab}" description="Aeroelastic model of a missile&apos;s longitudinal double folding wing: deployment dynamics of the two plates and their loads on the missile" version="0.1.0" generationTool="FoldingWing model-description 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FoldingWing" guid="{0ddd37db-353d-0a4b-90b6-638cd08f183b}" description="Aeroelastic model of a missile&apos;s longitudinal double folding wing: deployment dynamics of the two plates and their loads on the missile" version="0.1.0" generationTool="FoldingWing model-description 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FoldingWing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -227,8 +227,8 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="aeroelastic.schedule_tolerance" valueReference="129" description="the out-of-plane matrices (exact exponential of the step) are recomputed once theta1 or phi (rad) or, relatively, V, rho or the Mach number have moved by more than this from where they were computed; 0 recomputes at every change (exact schedule, one exponential of 279 x 279 per step while the wing opens or the flight conditions change)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" max="0.1" start="0.01"/>
+    <ScalarVariable name="aeroelastic.schedule_tolerance" valueReference="129" description="the out-of-plane matrices (exact exponential of the step) are recomputed once theta1 or phi (rad) or, relatively, V, rho or the Mach number have moved by more than this from where they were computed; within it the step is corrected to the current schedule by exponential time differencing (ETD2RK, second order in the step); 0 recomputes at every change (exact schedule, one exponential of 279 x 279 per step while the wing opens or the flight conditions change)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="0.1" start="0.03"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="theta1" valueReference="200" description="inner wing angle about the root pin, from +x toward +y" causality="output" variability="continuous" initial="calculated">

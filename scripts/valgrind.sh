@@ -12,7 +12,7 @@
 # 279 x 279 exponentials would take hours under valgrind) and
 # build/resources/aero.db (scripts/deploy.sh, or `foldwing database --out
 # build/resources/aero.db`), and run to STOP (default 0.3 s) with
-# aeroelastic.schedule_tolerance = TOLERANCE (default 0.01, the FMU's; each
+# aeroelastic.schedule_tolerance = TOLERANCE (default 0.01, the FMU's before 0.03; each
 # exponential takes a second or more under valgrind, and at the coarsest,
 # 0.1, the run restored from an FMU state does not end where the first
 # does: native_master then fails).

@@ -518,14 +518,15 @@ fn under_a_uniform_load_the_root_springs_carry_the_plates_moment_about_the_root(
 fn a_state_taken_with_lagging_caches_continues_bit_for_bit_with_the_schedule_tolerance() {
     let p = Params::default();
     let mut m = deployed(&p);
-    assert_eq!(m.get_real(vr::SCHEDULE_TOLERANCE), 0.01);
+    assert_eq!(m.get_real(vr::SCHEDULE_TOLERANCE), 0.03);
     let h = 1e-3;
     let mut t = m.time();
     m.set_real(vr::ALPHA, 0.02);
     m.set_real(vr::V, 150.0);
     m.do_step(t, h, &mut VecLogger::default()).unwrap();
     t += h;
-    // 0.3 % faster: within the tolerance, the matrices stay those of 150 m/s.
+    // 0.3 % faster: within the tolerance, the matrices stay those of 150 m/s
+    // (the step corrected to 150.5 m/s).
     m.set_real(vr::V, 150.5);
     let n0 = m.out_of_plane().unwrap().recomputed;
     m.do_step(t, h, &mut VecLogger::default()).unwrap();
@@ -760,4 +761,89 @@ fn a_state_saved_while_a_modal_step_serves_within_the_tolerance_restores_bit_for
         assert_eq!(probes(&mut m), probes(&mut b), "{k} steps on");
     }
     assert_eq!(m.out_of_plane().unwrap().x(), b.out_of_plane().unwrap().x());
+}
+
+/// With V and rho moving at every step within the schedule tolerance, the
+/// corrected step (ETD2RK on the move of the schedule, the default) follows
+/// the exact exponential at each step's own schedule (tolerance 0: a new
+/// exponential every step, an independent path that never evaluates the
+/// correction): the lift and the tip deflection within 2e-4 of their
+/// range over 300 steps and the final state within 1e-3 of its largest
+/// entry (measured 9.6e-5, 1.1e-4, 5.9e-4), where freezing the matrices
+/// (order 0) is off by 6e-2, 3.5e-2, 0.3; the exponential Euler step
+/// (order 1) lies in between (1.8e-3, 2.8e-3, 7e-3).
+#[test]
+fn the_corrected_step_follows_the_exact_exponential_at_the_moving_schedule() {
+    use foldingwing::timedomain::outofplane::{Forcing, OutOfPlane};
+    let p = Params::default();
+    let m = model(&p);
+    let s0 = Schedule {
+        theta1: p.lock_theta1,
+        phi: p.lock_phi,
+        speed: 200.0,
+        density: 1.1,
+        sound_speed: 340.0,
+    };
+    let f = Forcing {
+        incidence: 0.02,
+        specific_force_z: 500.0,
+        ..Forcing::default()
+    };
+    let h = 1e-3;
+    let schedule = |i: usize| {
+        let t = i as f64 * h;
+        Schedule {
+            speed: 200.0 * (1.0 + 0.04 * (2.0 * PI * 5.0 * t).sin()),
+            density: 1.1 * (1.0 - 0.1 * t),
+            ..s0
+        }
+    };
+    let run = |tolerance: f64, order: u8| {
+        let mut o = OutOfPlane::new(m.clone());
+        o.tolerance = tolerance;
+        o.order = order;
+        // A few steps at s0 from rest (the cached step's schedule).
+        for _ in 0..3 {
+            o.advance(h, &s0, &f).unwrap();
+        }
+        let mut lift = Vec::new();
+        let mut tip = Vec::new();
+        for i in 1..=300 {
+            let s = schedule(i);
+            o.advance(h, &s, &f).unwrap();
+            let y = o.outputs(&s, &f).unwrap();
+            lift.push(y.aero_lift);
+            tip.push(y.tip_deflection);
+        }
+        (o, lift, tip)
+    };
+    let (exact, lift_ref, tip_ref) = run(0.0, 2);
+    assert_eq!(exact.recomputed, 301, "a new exponential every step");
+    let range = |v: &[f64]| v.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    let err = |a: &[f64], b: &[f64]| {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max)
+            / range(b)
+    };
+    let mut errors = Vec::new();
+    for order in [0u8, 1, 2] {
+        let (o, lift, tip) = run(0.1, order);
+        assert_eq!(o.recomputed, 1, "one exponential, at s0");
+        let x = o.x();
+        let xr = exact.x();
+        let state = (&x - &xr).amax() / xr.amax();
+        let e = [err(&lift, &lift_ref), err(&tip, &tip_ref), state];
+        println!(
+            "order {order}: aero.lift {:.1e}, tip.deflection {:.1e}, final state {:.1e}",
+            e[0], e[1], e[2]
+        );
+        errors.push(e);
+    }
+    let worst = |e: &[f64; 3]| e.iter().fold(0.0f64, |a, &b| a.max(b));
+    assert!(worst(&errors[0]) > 1e-2, "frozen {:?}", errors[0]);
+    let e = errors[2];
+    assert!(e[0] < 2e-4 && e[1] < 2e-4 && e[2] < 1e-3, "ETD2RK {e:?}");
+    assert!(worst(&errors[2]) < worst(&errors[1]) && worst(&errors[1]) < worst(&errors[0]));
 }

@@ -126,8 +126,11 @@ const STOWED_SPRING_ENERGY: f64 = {
     0.5 * PAPER_TABLE1.spring_k * (1.0 + PAPER_TABLE1.spring_eta * d * d) * d * d
 };
 
-/// Start value of `aeroelastic.schedule_tolerance`.
-pub const SCHEDULE_TOLERANCE: f64 = 0.01;
+/// Start value of `aeroelastic.schedule_tolerance`: within it the step
+/// is corrected to the current schedule (docs/timedomain.md), so that 0.03
+/// is both faster and some 1000 times more accurate than 0.01 was with the
+/// matrices frozen (V and rho changing every step: 2e-5 against 2.6e-2).
+pub const SCHEDULE_TOLERANCE: f64 = 0.03;
 
 /// The inputs that change the loads at once (direct feedthrough).
 const LOAD_INPUTS: &[&str] = &[
@@ -338,7 +341,7 @@ static VARIABLES: [Variable; 85] = {
         boolean("aeroelastic.enabled", vr::AEROELASTIC_ENABLED, Parameter, Fixed, true,
             "out-of-plane aeroelastic model (needs resources/aero.db): left at its start value it runs when the FMU has its database and is off, with a warning, when not; set to true it is required (a missing database is an error); false switches it off"),
         parameter("aeroelastic.schedule_tolerance", vr::SCHEDULE_TOLERANCE, SCHEDULE_TOLERANCE, "1", 0.0, 0.1,
-            "the out-of-plane matrices (exact exponential of the step) are recomputed once theta1 or phi (rad) or, relatively, V, rho or the Mach number have moved by more than this from where they were computed; 0 recomputes at every change (exact schedule, one exponential of 279 x 279 per step while the wing opens or the flight conditions change)"),
+            "the out-of-plane matrices (exact exponential of the step) are recomputed once theta1 or phi (rad) or, relatively, V, rho or the Mach number have moved by more than this from where they were computed; within it the step is corrected to the current schedule by exponential time differencing (ETD2RK, second order in the step); 0 recomputes at every change (exact schedule, one exponential of 279 x 279 per step while the wing opens or the flight conditions change)"),
         // ---- outputs -------------------------------------------------------
         output("theta1", vr::THETA1, 0.0, "rad", "inner wing angle about the root pin, from +x toward +y"),
         output("theta2", vr::THETA2, 0.0, "rad", "theta1 - phi (the paper's absolute outer angle, up to the sense of phi)"),

@@ -22,7 +22,9 @@
 //! exponential of the augmented matrix `[[A, B], [0, 0]] h` (Van Loan
 //! 1978). No numerical damping whatever h, and the result does not depend
 //! on how a span of constant coefficients is cut into steps. The pair is
-//! cached and recomputed only when h or the schedule changes.
+//! cached and recomputed only when h or the schedule changes beyond the
+//! schedule tolerance; within it the step is corrected to the current
+//! schedule by exponential time differencing ([`Correction`], ETD2RK).
 //!
 //! **Forcing** (generalized forces, N or N.m per coordinate):
 //! - the steady incidence alpha: `q_d alpha Q_alpha` with Q_alpha the
@@ -46,7 +48,7 @@ use super::statespace::{
 use crate::model::geometry::Configuration;
 use crate::structure::legendre::gauss_legendre;
 use crate::structure::{PlateId, WingStructure};
-use nalgebra::{DMatrix, DVector, Vector3};
+use nalgebra::{DMatrix, DVector, Dyn, Vector3, LU};
 use num_complex::Complex64;
 use std::sync::Arc;
 
@@ -178,6 +180,115 @@ impl OutOfPlaneModel {
         Ok((ss, aero))
     }
 
+    /// The structure's M, C(phi), K(phi) at the configuration.
+    fn structure_at(&self, theta1: f64, phi: f64) -> Result<Structure, String> {
+        let m = self
+            .structure
+            .matrices(theta1, phi)
+            .map_err(|e| e.to_string())?;
+        Ok(Structure {
+            mass: m.mass,
+            damping: m.damping,
+            stiffness: m.stiffness,
+        })
+    }
+
+    /// The rows of q'' and the lag rates at the schedule ([`Accel`]), with
+    /// the structure `st` at its configuration: the same terms as
+    /// [`assemble_rational`], not multiplied out.
+    fn accel(&self, s: &Schedule, st: &Structure) -> Result<Accel, String> {
+        let db = &self.database;
+        let pt = db.interpolate_point(s.theta1, s.phi, s.mach());
+        let b = db.semichord;
+        let (v, rho) = (s.speed, s.density);
+        let qd = 0.5 * rho * v * v;
+        let mbar = &st.mass - &pt.a[2] * (0.5 * rho * b * b);
+        let cbar = &st.damping - &pt.a[1] * (0.5 * rho * v * b);
+        let kbar = &st.stiffness - &pt.a[0] * qd;
+        let lu = mbar.lu();
+        if !lu.is_invertible() {
+            return Err("the aerodynamic apparent mass leaves M singular".into());
+        }
+        Ok(Accel {
+            schedule: *s,
+            mbar: lu,
+            kbar,
+            cbar,
+            dq: &pt.d * qd,
+            lag: DVector::from_iterator(db.roots.len(), db.roots.iter().map(|r| r * v / b)),
+            f_alpha: pt.incidence,
+            out_a: pt.out_a,
+            out_d: pt.out_d,
+            out_alpha: pt.out_incidence,
+            moments: self.mass_moment_rows(s),
+        })
+    }
+
+    /// Rows of int rho w, int x rho w, int y rho w over q at the
+    /// configuration (frame B).
+    fn mass_moment_rows(&self, s: &Schedule) -> [DVector<f64>; 3] {
+        let n = self.coordinates();
+        let cfg = Configuration::new(&self.structure.params, s.theta1, s.phi);
+        let mut m0 = DVector::zeros(n);
+        let mut mx = DVector::zeros(n);
+        let mut my = DVector::zeros(n);
+        for (rows, pp) in [(&self.inner, &cfg.inner), (&self.outer, &cfg.outer)] {
+            let (e, nrm) = (pp.span_dir(), pp.chord_dir());
+            m0 += &rows.m0;
+            mx += &rows.m0 * pp.origin.x + &rows.ms * e.x + &rows.mc * nrm.x;
+            my += &rows.m0 * pp.origin.y + &rows.ms * e.y + &rows.mc * nrm.y;
+        }
+        [m0, mx, my]
+    }
+
+    /// The outputs (as [`Self::output_maps`] gives them) evaluated at the
+    /// state `x` and generalized forces `g` with the terms of `at` (its
+    /// schedule `s`), without forming the maps: what a corrected step
+    /// reads, at the current schedule, for the cost of one q''.
+    fn outputs_direct(
+        &self,
+        at: &Accel,
+        s: &Schedule,
+        x: &DVector<f64>,
+        g: &DVector<f64>,
+        incidence: f64,
+        qa: &mut DVector<f64>,
+    ) -> [f64; OUTPUTS] {
+        let n = self.coordinates();
+        let nl = at.lag.len();
+        at.apply(x, Some(g), qa);
+        let b = self.database.semichord;
+        let qdyn = s.dynamic_pressure();
+        let c1 = 0.5 * s.density * s.speed * b;
+        let c2 = 0.5 * s.density * b * b;
+        let (q, qdot) = (x.rows(0, n), x.rows(n, n));
+        let air: [f64; 3] = std::array::from_fn(|a| {
+            let mut v = qdyn * at.out_a[0].row(a).transpose().dot(&q)
+                + c1 * at.out_a[1].row(a).transpose().dot(&qdot)
+                + c2 * at.out_a[2].row(a).transpose().dot(qa);
+            if nl > 0 {
+                v += qdyn * at.out_d.row(a).transpose().dot(&x.rows(2 * n, nl));
+            }
+            v + qdyn * at.out_alpha[a] * incidence
+        });
+        let [m0, mx, my] = &at.moments;
+        let p = &self.structure.params;
+        let mut y = [0.0; OUTPUTS];
+        y[0] = x[0];
+        y[1] = x[n];
+        y[2] = x[1];
+        y[3] = self.tip.dot(&q);
+        y[4] = air[0];
+        y[5] = air[0] - m0.dot(qa);
+        y[6] = air[1] - my.dot(qa);
+        y[7] = air[2] + mx.dot(qa);
+        y[8] = p.torsion_k * x[0];
+        y[9] = p.flap_k
+            * (1.0 + 6.0 * p.flap_eta * self.structure.options.flap_deflection.powi(2))
+            * x[1];
+        y
+    }
+
     /// The generalized forces of the missile's motion at the schedule's
     /// configuration, with in-plane rates (theta1', phi') (see the module
     /// docs).
@@ -297,6 +408,76 @@ struct Step {
     map: Map,
     /// Steady generalized forces per unit incidence and dynamic pressure.
     f_alpha: DVector<f64>,
+    /// What corrects the step when it serves a schedule within the
+    /// tolerance but not equal to its own (in the modal coordinates when
+    /// the step is modal; None with order 0 or where A is not invertible,
+    /// at V = 0: such steps are frozen at their schedule).
+    correction: Option<Box<Correction>>,
+}
+
+/// The rows of q'' at one schedule, evaluated without forming A:
+/// `q'' = Mbar^-1 (g - Kbar q - Cbar q' + q_d D x_L)` (the rows n..2n of
+/// [`assemble_rational`]'s A and B), and the lag rates `r V / b`: all of A
+/// that the schedule moves (R and E are the database's, fixed).
+#[derive(Clone, Debug)]
+struct Accel {
+    schedule: Schedule,
+    /// LU of Mbar = M - rho b^2 / 2 A2.
+    mbar: LU<f64, Dyn, Dyn>,
+    /// Kbar = K - q_d A0, Cbar = C - rho V b / 2 A1.
+    kbar: DMatrix<f64>,
+    cbar: DMatrix<f64>,
+    /// q_d D (n x N_L).
+    dq: DMatrix<f64>,
+    /// The lag rates r V / b (N_L).
+    lag: DVector<f64>,
+    /// Steady generalized forces per unit incidence and dynamic pressure.
+    f_alpha: DVector<f64>,
+    /// The database's output rows A0, A1, A2 (3 x n), D (3 x N_L) and
+    /// steady outputs per unit incidence (3) ([`AeroExtras`]).
+    out_a: [DMatrix<f64>; 3],
+    out_d: DMatrix<f64>,
+    out_alpha: DVector<f64>,
+    /// Rows of int rho w, int x rho w, int y rho w at the configuration
+    /// ([`OutOfPlaneModel::mass_moment_rows`]).
+    moments: [DVector<f64>; 3],
+}
+
+impl Accel {
+    /// `out = Mbar^-1 (g - Kbar q - Cbar q' + q_d D x_L)` for the state
+    /// `x` (g = 0 when None).
+    fn apply(&self, x: &DVector<f64>, g: Option<&DVector<f64>>, out: &mut DVector<f64>) {
+        let n = self.kbar.nrows();
+        let nl = self.dq.ncols();
+        match g {
+            Some(g) => out.copy_from(g),
+            None => out.fill(0.0),
+        }
+        out.gemv(-1.0, &self.kbar, &x.rows(0, n), 1.0);
+        out.gemv(-1.0, &self.cbar, &x.rows(n, n), 1.0);
+        if nl > 0 {
+            out.gemv(1.0, &self.dq, &x.rows(2 * n, nl), 1.0);
+        }
+        self.mbar.solve_mut(out);
+    }
+}
+
+/// Exponential integration of the schedule's move within the tolerance
+/// (exponential time differencing, Cox & Matthews 2002, their ETD2RK; the
+/// exponential Euler step when `psi2` is None): with the cached step's
+/// A0 = A(s0), B0, and the current A = A0 + dA, B = B0 + dB, the step is
+/// `a = Phi x + Gamma g + Psi1 N(x)`, `x <- a + Psi2 dA (a - x)` with
+/// `N(x) = dA x + dB g`, `Psi1 = int_0^h exp(A0 s) ds` and
+/// `Psi2 = int_0^h exp(A0 (h - s)) s / h ds`. dA x and dB g are nonzero
+/// only in the rows of q'' and of the lags (the lag rates' diagonal), so
+/// only the columns n.. of Psi1 and Psi2 are kept.
+#[derive(Clone, Debug)]
+struct Correction {
+    accel: Accel,
+    /// Psi1 = A0^-1 (Phi - I), columns n.. (states x (states - n)).
+    psi1: DMatrix<f64>,
+    /// Psi2 = A0^-1 (Psi1 - h I) / h, columns n...
+    psi2: Option<DMatrix<f64>>,
 }
 
 /// How a step maps the stored state (see [`OutOfPlane::stored_state`]).
@@ -460,6 +641,28 @@ fn block_times(m: &[f64], size: usize, v: &[f64], out: &mut [f64]) {
     }
 }
 
+/// `dx = (A - A0) x + (B - B0) g` on the rows n.. (those of q'' and of
+/// the lags; the rows of q are zero), A0, B0 at `at0` and A, B at `at`;
+/// `qa` is work space (n).
+fn perturbation(
+    at0: &Accel,
+    at: &Accel,
+    x: &DVector<f64>,
+    g: Option<&DVector<f64>>,
+    dx: &mut DVector<f64>,
+    qa: &mut DVector<f64>,
+) {
+    let n = at.kbar.nrows();
+    let nl = at.lag.len();
+    at.apply(x, g, qa);
+    dx.rows_mut(0, n).copy_from(qa);
+    at0.apply(x, g, qa);
+    dx.rows_mut(0, n).axpy(-1.0, qa, 1.0);
+    for j in 0..nl {
+        dx[n + j] = (at.lag[j] - at0.lag[j]) * x[2 * n + j];
+    }
+}
+
 /// `(e^(lambda h) - 1) / lambda`, accurate for small `lambda h` (h at 0).
 fn phi1(lambda: Complex64, h: f64) -> Complex64 {
     let z = lambda * h;
@@ -491,8 +694,14 @@ pub struct OutOfPlane {
     /// Number of exponentials computed (for tests and benchmarks).
     pub recomputed: u64,
     /// How far the schedule may move before the matrices are recomputed
-    /// ([`Schedule::serves`]); 0 by default (recompute at every change).
+    /// ([`Schedule::serves`]; within it the step is corrected, `order`);
+    /// 0 by default (recompute at every change).
     pub tolerance: f64,
+    /// Order of the exponential integrator that corrects a dense step
+    /// served within the tolerance ([`Correction`]): 0 freezes the
+    /// schedule (the step of the cached one), 1 exponential Euler, 2
+    /// ETD2RK (the default).
+    pub order: u8,
     /// Work space of a step, so that it allocates nothing.
     work: Work,
 }
@@ -519,9 +728,37 @@ struct Work {
     /// C V for the output maps and the modal basis of the generations
     /// `cv.0` (outputs straight from the modal coordinates).
     cv: Option<((u64, u64), DMatrix<f64>)>,
+    /// The structure's matrices at (theta1, phi) and the rows of q'' at
+    /// the last corrected step's schedule (functions of their keys).
+    structure: Option<((f64, f64), Structure)>,
+    accel: Option<Accel>,
+    /// dA x + dB g of a corrected step (states - n), q'' at one schedule (n).
+    dx: DVector<f64>,
+    qa: DVector<f64>,
+    /// a - x of a corrected step (states).
+    delta: DVector<f64>,
+    /// x of a corrected modal step (states).
+    xs: DVector<f64>,
+    /// The schedule, forcing, stored state and outputs of the last
+    /// corrected step's outputs ([`OutOfPlane::outputs`]).
+    last: Option<LastOutputs>,
 }
 
 impl Work {
+    /// The structure and the rows of q'' at `s` in `structure` and
+    /// `accel` (kept while the schedule repeats).
+    fn prepare(&mut self, model: &OutOfPlaneModel, s: &Schedule) -> Result<(), String> {
+        let key = (s.theta1, s.phi);
+        if self.structure.as_ref().is_none_or(|(k, _)| *k != key) {
+            self.structure = Some((key, model.structure_at(s.theta1, s.phi)?));
+        }
+        if self.accel.as_ref().is_none_or(|a| a.schedule != *s) {
+            let st = &self.structure.as_ref().expect("just set").1;
+            self.accel = Some(model.accel(s, st)?);
+        }
+        Ok(())
+    }
+
     fn new(n: usize, ns: usize) -> Self {
         Work {
             g: DVector::zeros(n),
@@ -533,9 +770,20 @@ impl Work {
             dg: DVector::zeros(OUTPUTS),
             u: DVector::zeros(ns),
             cv: None,
+            structure: None,
+            accel: None,
+            dx: DVector::zeros(ns - n),
+            qa: DVector::zeros(n),
+            delta: DVector::zeros(ns),
+            xs: DVector::zeros(ns),
+            last: None,
         }
     }
 }
+
+/// The step generation, schedule, forcing and stored state of a corrected
+/// step's last outputs, and the outputs.
+type LastOutputs = (u64, Schedule, Forcing, DVector<f64>, [f64; OUTPUTS]);
 
 /// Number of rows of the output maps (the fields of [`Outputs`]).
 const OUTPUTS: usize = 10;
@@ -559,6 +807,7 @@ impl OutOfPlane {
             generation: (0, 0),
             recomputed: 0,
             tolerance: 0.0,
+            order: 2,
             work,
         }
     }
@@ -668,7 +917,18 @@ impl OutOfPlane {
         if fresh {
             w.gamma_valid = false;
         }
-        forces_into(&self.model, s, f, &st.f_alpha, &mut w.g);
+        // A step served within the tolerance at another schedule is
+        // corrected to the current one ([`Correction`]); the forces are
+        // then those of the current schedule too.
+        let correction = st.correction.as_deref().filter(|_| st.schedule != *s);
+        if correction.is_some() {
+            w.prepare(&self.model, s)?;
+        }
+        let f_alpha = match (correction, &w.accel) {
+            (Some(_), Some(a)) => &a.f_alpha,
+            _ => &st.f_alpha,
+        };
+        forces_into(&self.model, s, f, f_alpha, &mut w.g);
         // With the inputs held the forces repeat bit for bit: Gamma g is
         // then reused (the same bits as recomputing it).
         let same = |a: &DVector<f64>, b: &DVector<f64>| {
@@ -685,13 +945,25 @@ impl OutOfPlane {
                 }
                 w.next.gemv(1.0, transition, state, 0.0);
                 w.next += &w.gamma_g;
+                if let (Some(c), Some(at)) = (correction, &w.accel) {
+                    // a = Phi x + Gamma g + Psi1 (dA x + dB g).
+                    perturbation(&c.accel, at, state, Some(&w.g), &mut w.dx, &mut w.qa);
+                    w.next.gemv(1.0, &c.psi1, &w.dx, 1.0);
+                    if let Some(psi2) = &c.psi2 {
+                        // x <- a + Psi2 dA (a - x).
+                        w.delta.copy_from(&w.next);
+                        w.delta -= state;
+                        perturbation(&c.accel, at, &w.delta, None, &mut w.dx, &mut w.qa);
+                        w.next.gemv(1.0, psi2, &w.dx, 1.0);
+                    }
+                }
             }
             Map::Modal {
+                basis,
                 blocks,
                 decay,
                 weight,
                 input,
-                ..
             } => {
                 if !reuse {
                     w.u.gemv(1.0, input, &w.g, 0.0);
@@ -709,6 +981,20 @@ impl OutOfPlane {
                     block_times(d, size, &state.as_slice()[o..o + size], next);
                     for (v, g) in next.iter_mut().zip(&w.gamma_g.as_slice()[o..o + size]) {
                         *v += g;
+                    }
+                }
+                if let (Some(c), Some(at)) = (correction, &w.accel) {
+                    // As the dense step's, with x = V zeta and Psi1, Psi2
+                    // taken into the modal coordinates.
+                    w.xs.gemv(1.0, basis, state, 0.0);
+                    perturbation(&c.accel, at, &w.xs, Some(&w.g), &mut w.dx, &mut w.qa);
+                    w.next.gemv(1.0, &c.psi1, &w.dx, 1.0);
+                    if let Some(psi2) = &c.psi2 {
+                        w.delta.copy_from(&w.next);
+                        w.delta -= state;
+                        w.xs.gemv(1.0, basis, &w.delta, 0.0);
+                        perturbation(&c.accel, at, &w.xs, None, &mut w.dx, &mut w.qa);
+                        w.next.gemv(1.0, psi2, &w.dx, 1.0);
                     }
                 }
             }
@@ -770,6 +1056,16 @@ impl OutOfPlane {
             vib,
         )) = modal
         {
+            // The correction's Psi1, Psi2 in the modal coordinates.
+            let correction = if self.order > 0 {
+                self.correction(h, s, &ss, &transition)?.map(|mut c| {
+                    c.psi1 = &modes.inverse * &c.psi1;
+                    c.psi2 = c.psi2.map(|p| &modes.inverse * p);
+                    c
+                })
+            } else {
+                None
+            };
             let step = Step {
                 schedule: *s,
                 h,
@@ -782,9 +1078,15 @@ impl OutOfPlane {
                     input: vib,
                 },
                 f_alpha,
+                correction,
             };
             return Ok((step, Some(modes.inverse)));
         }
+        let correction = if self.order > 0 {
+            self.correction(h, s, &ss, &transition)?
+        } else {
+            None
+        };
         Ok((
             Step {
                 schedule: *s,
@@ -792,9 +1094,84 @@ impl OutOfPlane {
                 repeats: 0,
                 map: Map::Dense { transition, input },
                 f_alpha,
+                correction,
             },
             None,
         ))
+    }
+
+    /// The [`Correction`] of the dense step (A = `ss.a`, Phi =
+    /// `transition`): Psi1 = A^-1 (Phi - I) and Psi2 = A^-1 (Psi1 - h I) / h
+    /// on the columns n.., solved by A's blocks (an n x n LU and products:
+    /// a dense LU of A and its triangular solves cost more than the
+    /// exponential). None where A is singular (V = 0: the lag rates
+    /// vanish).
+    fn correction(
+        &self,
+        h: f64,
+        s: &Schedule,
+        ss: &StateSpace,
+        transition: &DMatrix<f64>,
+    ) -> Result<Option<Box<Correction>>, String> {
+        let (ns, n) = (ss.len(), ss.n);
+        if s.speed <= 0.0 {
+            return Ok(None);
+        }
+        // A y = r by blocks (the rows of q, q'' and of the lags):
+        // y_q' = r_q, y_L = Lambda^-1 (r_L - E y_q'),
+        // y_q = A_qq^-1 (r_q' - A_qv y_q' - A_qL y_L), with A_qq = -Mbar^-1 Kbar.
+        let nl = ns - 2 * n;
+        let a = &ss.a;
+        let lambda: Vec<f64> = (0..nl).map(|j| a[(2 * n + j, 2 * n + j)]).collect();
+        if lambda.iter().any(|l| *l == 0.0 || !l.is_finite()) {
+            return Ok(None);
+        }
+        let lu = a.view((n, 0), (n, n)).into_owned().lu();
+        if !lu.is_invertible() {
+            return Ok(None);
+        }
+        let (a_v, a_l) = (a.view((n, n), (n, n)), a.view((n, 2 * n), (n, nl)));
+        let e = a.view((2 * n, n), (nl, n));
+        let solve = |y: DMatrix<f64>| -> Option<DMatrix<f64>> {
+            let k = y.ncols();
+            let yv = y.rows(0, n);
+            let mut zl = y.rows(2 * n, nl) - e * yv;
+            for (j, l) in lambda.iter().enumerate() {
+                zl.row_mut(j).scale_mut(1.0 / l);
+            }
+            let rhs = y.rows(n, n) - a_v * yv - a_l * &zl;
+            let zq = lu.solve(&rhs)?;
+            let mut z = DMatrix::zeros(ns, k);
+            z.rows_mut(0, n).copy_from(&zq);
+            z.rows_mut(n, n).copy_from(&yv);
+            z.rows_mut(2 * n, nl).copy_from(&zl);
+            z.iter().all(|v| v.is_finite()).then_some(z)
+        };
+        // (Phi - I) and (Psi1 - h I) on the columns n..
+        let minus = |m: &DMatrix<f64>, c: f64| {
+            let mut y = m.clone();
+            for j in 0..y.ncols() {
+                y[(n + j, j)] -= c;
+            }
+            y
+        };
+        let Some(psi1) = solve(minus(&transition.columns(n, ns - n).into_owned(), 1.0)) else {
+            return Ok(None);
+        };
+        let psi2 = if self.order >= 2 {
+            match solve(minus(&psi1, h)) {
+                Some(p) => Some(p / h),
+                None => return Ok(None),
+            }
+        } else {
+            None
+        };
+        let st = self.model.structure_at(s.theta1, s.phi)?;
+        Ok(Some(Box::new(Correction {
+            accel: self.model.accel(s, &st)?,
+            psi1,
+            psi2,
+        })))
     }
 
     /// An impulse `impulse` (N.s, along +z) at the local point (s, c) of
@@ -906,7 +1283,9 @@ impl OutOfPlane {
 
     /// The outputs at the current state with the schedule and forcing of
     /// the communication point. Every output is linear in the state, the
-    /// generalized forces and alpha, through maps at one schedule: that of
+    /// generalized forces and alpha, at one schedule: `s` itself when the
+    /// last step corrects to it ([`Correction`]: evaluated directly from
+    /// the terms at `s`, without the maps), else, through maps, that of
     /// the last step's matrices when it serves `s` (within the tolerance,
     /// the same matrices as the motion used), else `s` itself. So the maps
     /// are a function of the state and `s`, never of which outputs were
@@ -915,6 +1294,49 @@ impl OutOfPlane {
     /// cached by that schedule.
     pub fn outputs(&mut self, s: &Schedule, f: &Forcing) -> Result<Outputs, String> {
         let db = &self.model.database;
+        if self.step.as_deref().is_some_and(|st| {
+            st.correction.is_some()
+                && st.schedule != *s
+                && st.schedule.serves(s, db, self.tolerance, false)
+        }) {
+            // A corrected step's matrices: the current schedule's terms,
+            // evaluated directly.
+            let w = &mut self.work;
+            w.prepare(&self.model, s)?;
+            let at = w.accel.as_ref().expect("prepared");
+            // Read output by output, at the same point: the last values
+            // serve while the state, schedule and forcing repeat bit for
+            // bit (the state compared as stored, with its step).
+            let same = |a: &DVector<f64>, b: &DVector<f64>| {
+                a.iter()
+                    .zip(b.iter())
+                    .all(|(x, y)| x.to_bits() == y.to_bits())
+            };
+            if let Some((lg, ls, lf, lx, y)) = &w.last {
+                if *lg == self.generation.0 && ls == s && lf == f && same(lx, &self.state) {
+                    return Ok(Outputs::from_array(*y));
+                }
+            }
+            forces_into(&self.model, s, f, &at.f_alpha, &mut w.g);
+            let x = match self.step.as_deref().map(|st| &st.map) {
+                Some(Map::Modal { basis, .. }) => {
+                    w.xs.gemv(1.0, basis, &self.state, 0.0);
+                    &w.xs
+                }
+                _ => &self.state,
+            };
+            let y = self
+                .model
+                .outputs_direct(at, s, x, &w.g, f.incidence, &mut w.qa);
+            match &mut w.last {
+                Some((lg, ls, lf, lx, ly)) => {
+                    (*lg, *ls, *lf, *ly) = (self.generation.0, *s, *f, y);
+                    lx.copy_from(&self.state);
+                }
+                None => w.last = Some((self.generation.0, *s, *f, self.state.clone(), y)),
+            }
+            return Ok(Outputs::from_array(y));
+        }
         let at = match &self.step {
             Some(st) if st.schedule.serves(s, db, self.tolerance, false) => st.schedule,
             _ => *s,
@@ -941,7 +1363,14 @@ impl OutOfPlane {
         w.dg.gemv(1.0, &maps.d, &w.g, 0.0);
         let y: [f64; OUTPUTS] =
             std::array::from_fn(|i| w.cx[i] + w.dg[i] + maps.e[i] * f.incidence);
-        Ok(Outputs {
+        Ok(Outputs::from_array(y))
+    }
+}
+
+impl Outputs {
+    /// From the values in the order of the fields.
+    fn from_array(y: [f64; OUTPUTS]) -> Self {
+        Outputs {
             alpha1: y[0],
             alpha1_dot: y[1],
             beta1: y[2],
@@ -952,7 +1381,7 @@ impl OutOfPlane {
             root_moment_y: y[7],
             torsion_moment: y[8],
             bending_moment: y[9],
-        })
+        }
     }
 }
 
@@ -1017,17 +1446,8 @@ impl OutOfPlaneModel {
         let air_d = &ex.a2 * &br * c2;
         let air_e = &ex.y_alpha * qdyn;
         let p = &self.structure.params;
-        let cfg = Configuration::new(p, s.theta1, s.phi);
         // Rows of int rho w'', int x rho w'', int y rho w'' over q''.
-        let mut m0 = DVector::zeros(n);
-        let mut mx = DVector::zeros(n);
-        let mut my = DVector::zeros(n);
-        for (rows, pp) in [(&self.inner, &cfg.inner), (&self.outer, &cfg.outer)] {
-            let (e, nrm) = (pp.span_dir(), pp.chord_dir());
-            m0 += &rows.m0;
-            mx += &rows.m0 * pp.origin.x + &rows.ms * e.x + &rows.mc * nrm.x;
-            my += &rows.m0 * pp.origin.y + &rows.ms * e.y + &rows.mc * nrm.y;
-        }
+        let [m0, mx, my] = self.mass_moment_rows(s);
         let k = OUTPUTS;
         let mut c = DMatrix::zeros(k, ns);
         let mut d = DMatrix::zeros(k, n);
