@@ -847,3 +847,63 @@ fn the_corrected_step_follows_the_exact_exponential_at_the_moving_schedule() {
     assert!(e[0] < 2e-4 && e[1] < 2e-4 && e[2] < 1e-3, "ETD2RK {e:?}");
     assert!(worst(&errors[2]) < worst(&errors[1]) && worst(&errors[1]) < worst(&errors[0]));
 }
+
+/// The correction of a modal step (in its coordinates) is that of the
+/// dense step (the shipped database, deployed, 250 m/s): the same 300 steps of a moving schedule after 503 at s0,
+/// once with s0 exactly (the step turns modal) and once with V off by one
+/// part in 2^52 every other step (within the tolerance, never an exact
+/// repeat: the step stays dense), agree to 1e-8 of the largest state
+/// (measured 6.1e-10).
+#[test]
+fn the_modal_step_is_corrected_as_the_dense_one() {
+    use foldingwing::timedomain::outofplane::{Forcing, OutOfPlane, MODAL_AFTER};
+    // The shipped database's model (the coarse one's eigenvectors in air
+    // do not pass the modal gate).
+    let Some(dir) = common::aero_resources() else {
+        return;
+    };
+    let db = Database::read(&dir.join(foldingwing::timedomain::database::FILE_NAME)).unwrap();
+    let p = Params::default();
+    let st = WingStructure::new(&p, &WingOptions::default()).unwrap();
+    let m = Arc::new(OutOfPlaneModel::new(st, Arc::new(db)).unwrap());
+    let s0 = Schedule {
+        theta1: p.lock_theta1,
+        phi: p.lock_phi,
+        speed: 250.0,
+        density: 1.1,
+        sound_speed: 340.29,
+    };
+    let f = Forcing {
+        incidence: 0.02,
+        specific_force_z: 500.0,
+        ..Forcing::default()
+    };
+    let h = 1e-3;
+    let run = |jitter: bool| {
+        let mut o = OutOfPlane::new(m.clone());
+        o.tolerance = 0.1;
+        for i in 0..MODAL_AFTER as usize + 3 {
+            let s = Schedule {
+                speed: s0.speed * (1.0 + f64::EPSILON * (jitter && i % 2 == 1) as u8 as f64),
+                ..s0
+            };
+            o.advance(h, &s, &f).unwrap();
+        }
+        assert_eq!(o.is_modal(), !jitter);
+        for i in 1..=300 {
+            let t = i as f64 * h;
+            let s = Schedule {
+                speed: 250.0 * (1.0 + 0.04 * (2.0 * PI * 5.0 * t).sin()),
+                density: 1.1 * (1.0 - 0.1 * t),
+                ..s0
+            };
+            o.advance(h, &s, &f).unwrap();
+        }
+        assert_eq!(o.is_modal(), !jitter);
+        o.x()
+    };
+    let (modal, dense) = (run(false), run(true));
+    let d = (&modal - &dense).amax() / dense.amax();
+    println!("modal against dense, corrected: {d:.1e}");
+    assert!(d < 1e-8, "{d:e}");
+}
