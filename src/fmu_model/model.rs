@@ -193,6 +193,7 @@ pub fn release_caches() {
     crate::timedomain::database::release_memory_cache();
 }
 
+#[cfg(all(feature = "fmi-export", target_os = "linux"))]
 extern "C" fn release_caches_at_unload() {
     // Nothing may unwind out of a destructor the loader calls.
     let _ = std::panic::catch_unwind(release_caches);
