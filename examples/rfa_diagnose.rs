@@ -34,11 +34,10 @@ use foldingwing::timedomain::database::{
     point_tables, shape_hash, Database, DatabaseOptions, PointTables,
 };
 use foldingwing::timedomain::flutter_table::{
-    flutter_speed_rational, project, without_idle_lags, FlutterTableOptions,
+    flutter_speed_rational, modal_model, FlutterTableOptions,
 };
-use foldingwing::timedomain::rational::RationalAero;
 use foldingwing::timedomain::rfa::{fit_error, fit_roger_minimax, geometric_lags, optimize_lags};
-use foldingwing::timedomain::statespace::{assemble_rational, Structure};
+use foldingwing::timedomain::statespace::assemble_rational;
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 use std::path::Path;
@@ -297,26 +296,7 @@ fn flutter(db: &Database, p: &Params, o: &DatabaseOptions, mach: f64) -> Result<
     let rho = 1.224;
     println!("phi_deg,speed_m_s,growth_1_s,omega_rad_s,k");
     for &phi in &db.phi {
-        let modes = wing
-            .normal_modes(phi, fo.modes)
-            .map_err(|e| e.to_string())?;
-        let sh = &modes.shapes;
-        let mats = wing.matrices(theta1, phi).map_err(|e| e.to_string())?;
-        let st = Structure {
-            mass: sh.transpose() * &mats.mass * sh,
-            damping: sh.transpose() * &mats.damping * sh,
-            stiffness: sh.transpose() * &mats.stiffness * sh,
-        };
-        let aero = match db.interpolate(theta1, phi, mach) {
-            Some(mut roger) => {
-                for c in roger.coefficients.iter_mut() {
-                    *c = sh.transpose() * &*c * sh;
-                }
-                RationalAero::from_roger(&roger)
-            }
-            None => project(&db.rational(theta1, phi, mach), sh),
-        };
-        let aero = without_idle_lags(&aero);
+        let (st, aero) = modal_model(&wing, db, theta1, phi, mach, fo.modes)?;
         let v = flutter_speed_rational(
             &st,
             &aero,

@@ -125,6 +125,42 @@ pub fn project(aero: &RationalAero, phi: &DMatrix<f64>) -> RationalAero {
     }
 }
 
+/// The model of the flutter table at (theta1, phi, mach): the structure
+/// and the database's aerodynamics projected onto the `modes` lowest normal
+/// modes of K(phi) (at most the structure's coordinates), without the lag
+/// states nothing feeds back from ([`without_idle_lags`]).
+pub fn modal_model(
+    wing: &WingStructure,
+    db: &Database,
+    theta1: f64,
+    phi: f64,
+    mach: f64,
+    modes: usize,
+) -> Result<(Structure, RationalAero), String> {
+    let modes = wing
+        .normal_modes(phi, modes.min(wing.len()))
+        .map_err(|e| e.to_string())?;
+    let sh = &modes.shapes;
+    let mats = wing.matrices(theta1, phi).map_err(|e| e.to_string())?;
+    let st = Structure {
+        mass: sh.transpose() * &mats.mass * sh,
+        damping: sh.transpose() * &mats.damping * sh,
+        stiffness: sh.transpose() * &mats.stiffness * sh,
+    };
+    // Roger's form projects onto Roger's form in the modes (L m lag states
+    // instead of L n); the minimum state keeps its own.
+    let aero = match db.interpolate(theta1, phi, mach) {
+        Some(mut roger) => {
+            for c in roger.coefficients.iter_mut() {
+                *c = sh.transpose() * &*c * sh;
+            }
+            RationalAero::from_roger(&roger)
+        }
+        None => project(&db.rational(theta1, phi, mach), sh),
+    };
+    Ok((st, without_idle_lags(&aero)))
+}
+
 /// Options of the flutter table.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FlutterTableOptions {
@@ -212,28 +248,7 @@ impl FlutterTable {
             .par_iter()
             .map(|&(i, j, mach)| {
                 let (theta1, phi) = (db.theta1[i], db.phi[j]);
-                let modes = wing
-                    .normal_modes(phi, o.modes.min(wing.len()))
-                    .map_err(|e| e.to_string())?;
-                let sh = &modes.shapes;
-                let mats = wing.matrices(theta1, phi).map_err(|e| e.to_string())?;
-                let st = Structure {
-                    mass: sh.transpose() * &mats.mass * sh,
-                    damping: sh.transpose() * &mats.damping * sh,
-                    stiffness: sh.transpose() * &mats.stiffness * sh,
-                };
-                // Roger's form projects onto Roger's form in the modes (L m
-                // lag states instead of L n); the minimum state keeps its own.
-                let aero = match db.interpolate(theta1, phi, mach) {
-                    Some(mut roger) => {
-                        for c in roger.coefficients.iter_mut() {
-                            *c = sh.transpose() * &*c * sh;
-                        }
-                        RationalAero::from_roger(&roger)
-                    }
-                    None => project(&db.rational(theta1, phi, mach), sh),
-                };
-                let aero = without_idle_lags(&aero);
+                let (st, aero) = modal_model(wing, db, theta1, phi, mach, o.modes)?;
                 Ok(o.rho
                     .iter()
                     .map(|&rho| {
