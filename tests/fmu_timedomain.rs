@@ -672,6 +672,15 @@ fn the_state_restores_bit_for_bit_across_the_switch_to_the_modal_step() {
     }
 }
 
+/// The out-of-plane model of the default parameters on the shipped
+/// database (`common::aero_resources`), or None (skipped, with a note).
+fn shipped_model() -> Option<OutOfPlaneModel> {
+    let dir = common::aero_resources()?;
+    let db = Database::read(&dir.join(foldingwing::timedomain::database::FILE_NAME)).unwrap();
+    let st = WingStructure::new(&Params::default(), &WingOptions::default()).unwrap();
+    Some(OutOfPlaneModel::new(st, Arc::new(db)).unwrap())
+}
+
 /// On the shipped database at the deployed schedule (V = 250 m/s,
 /// rho = 1.1 kg/m3, 1 ms, `bench_fmu`'s case): the Taylor-16 exponential
 /// agrees with nalgebra's Padé exponential, and the real modal form, with
@@ -680,13 +689,10 @@ fn the_state_restores_bit_for_bit_across_the_switch_to_the_modal_step() {
 #[test]
 fn on_the_shipped_database_the_modal_form_reproduces_the_pade_exponential() {
     use foldingwing::timedomain::statespace::{balance, exponential, real_modes};
-    let Some(dir) = common::aero_resources() else {
+    let Some(mdl) = shipped_model() else {
         return;
     };
-    let db = Database::read(&dir.join(foldingwing::timedomain::database::FILE_NAME)).unwrap();
     let p = Params::default();
-    let st = WingStructure::new(&p, &WingOptions::default()).unwrap();
-    let mdl = OutOfPlaneModel::new(st, Arc::new(db)).unwrap();
     let s = Schedule {
         theta1: p.lock_theta1,
         phi: p.lock_phi,
@@ -859,13 +865,10 @@ fn the_modal_step_is_corrected_as_the_dense_one() {
     use foldingwing::timedomain::outofplane::{Forcing, OutOfPlane, MODAL_AFTER};
     // The shipped database's model (the coarse one's eigenvectors in air
     // do not pass the modal gate).
-    let Some(dir) = common::aero_resources() else {
+    let Some(m) = shipped_model().map(Arc::new) else {
         return;
     };
-    let db = Database::read(&dir.join(foldingwing::timedomain::database::FILE_NAME)).unwrap();
     let p = Params::default();
-    let st = WingStructure::new(&p, &WingOptions::default()).unwrap();
-    let m = Arc::new(OutOfPlaneModel::new(st, Arc::new(db)).unwrap());
     let s0 = Schedule {
         theta1: p.lock_theta1,
         phi: p.lock_phi,
