@@ -37,7 +37,7 @@ use foldingwing::timedomain::flutter_table::{
     flutter_speed_rational, modal_model, FlutterTableOptions,
 };
 use foldingwing::timedomain::rfa::{fit_error, fit_roger_minimax, geometric_lags, optimize_lags};
-use foldingwing::timedomain::statespace::assemble_rational;
+use foldingwing::timedomain::statespace::{assemble_rational, bounded_eigenvalues};
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 use std::path::Path;
@@ -312,11 +312,8 @@ fn flutter(db: &Database, p: &Params, o: &DatabaseOptions, mach: f64) -> Result<
             Some(v) => {
                 // The eigenvalue with the largest real part just above.
                 // Balanced, then Schur (as the table's largest_real_part).
-                let mut a = assemble_rational(&st, &aero, db.semichord, v * (1.0 + 1e-3), rho).a;
-                nalgebra::linalg::balancing::balance_parlett_reinsch(&mut a);
-                let ev = nalgebra::linalg::Schur::try_new(a, f64::EPSILON, 100_000)
-                    .ok_or("no Schur form")?
-                    .complex_eigenvalues();
+                let a = assemble_rational(&st, &aero, db.semichord, v * (1.0 + 1e-3), rho).a;
+                let ev = bounded_eigenvalues(a).ok_or("no Schur form")?;
                 let z = ev
                     .iter()
                     .copied()

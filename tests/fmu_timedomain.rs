@@ -195,6 +195,7 @@ fn critical(m: &OutOfPlaneModel, s: &Schedule) -> Complex64 {
         .unwrap()
         .0
         .eigenvalues()
+        .expect("the Schur form converges")
         .into_iter()
         .filter(|z| z.im > 1.0)
         .max_by(|a, b| a.re.total_cmp(&b.re))

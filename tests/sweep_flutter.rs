@@ -69,10 +69,11 @@ fn cases_get_their_flutter_margin_and_the_envelope_is_drawn() {
         // exactly where the margin says so (cases far from the boundary).
         let mach = (f.speed / f.sound_speed).min(0.5);
         let aero = db.rational(p.lock_theta1, p.lock_phi, mach);
-        // nalgebra's own eigenvalues of the full model (all 31 coordinates
+        // the eigenvalues of the full model (all 31 coordinates
         // and every lag state), not the table's modal projection.
         let growth = assemble_rational(&structure, &aero, db.semichord, f.speed, f.rho)
             .eigenvalues()
+            .expect("the Schur form converges")
             .iter()
             .map(|z| z.re)
             .fold(f64::NEG_INFINITY, f64::max);

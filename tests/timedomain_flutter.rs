@@ -127,6 +127,7 @@ fn matrix_pencil(y: &[f64], h: f64, r_max: usize) -> Vec<Complex64> {
 /// The eigenvalue with the largest real part among the oscillatory ones.
 fn critical(ss: &StateSpace) -> Complex64 {
     ss.eigenvalues()
+        .expect("the Schur form converges")
         .into_iter()
         .filter(|z| z.im > 1.0)
         .max_by(|a, b| a.re.total_cmp(&b.re))

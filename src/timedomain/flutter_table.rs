@@ -24,7 +24,7 @@
 
 use super::database::Database;
 use super::rational::RationalAero;
-use super::statespace::{assemble_rational, first_instability, Structure};
+use super::statespace::{assemble_rational, bounded_eigenvalues, first_instability, Structure};
 use crate::structure::WingStructure;
 use nalgebra::DMatrix;
 use rayon::prelude::*;
@@ -45,28 +45,14 @@ pub fn max_growth_rational(
     largest_real_part(assemble_rational(s, aero, semichord, v, rho).a)
 }
 
-/// The largest real part of the eigenvalues of `a`: balanced
-/// (Parlett-Reinsch), then a real Schur form with a bounded number of
-/// iterations (nalgebra's `complex_eigenvalues` iterates without bound and
-/// does not balance: it can hang on the widely spread roots of a fast,
-/// dense flow). If the iteration does not converge the model is taken as
-/// unstable (+infinity): the table then errs on the side of flutter.
-pub fn largest_real_part(mut a: DMatrix<f64>) -> f64 {
-    if a.iter().any(|v| !v.is_finite()) {
-        return f64::INFINITY;
-    }
-    nalgebra::linalg::balancing::balance_parlett_reinsch(&mut a);
-    let n = a.nrows().max(1);
-    for (eps, iterations) in [(f64::EPSILON, 100 * n), (1e-13, 400 * n)] {
-        if let Some(schur) = nalgebra::linalg::Schur::try_new(a.clone(), eps, iterations) {
-            return schur
-                .complex_eigenvalues()
-                .iter()
-                .map(|z| z.re)
-                .fold(f64::NEG_INFINITY, f64::max);
-        }
-    }
-    f64::INFINITY
+/// The largest real part of the eigenvalues of `a`
+/// ([`bounded_eigenvalues`]: balanced, a bounded Schur iteration). If the
+/// iteration does not converge the model is taken as unstable (+infinity):
+/// the table then errs on the side of flutter.
+pub fn largest_real_part(a: DMatrix<f64>) -> f64 {
+    bounded_eigenvalues(a).map_or(f64::INFINITY, |ev| {
+        ev.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max)
+    })
 }
 
 /// The aerodynamics without the lag states that nothing feeds back from

@@ -113,9 +113,10 @@ impl StateSpace {
         self.a.nrows() == 0
     }
 
-    /// Eigenvalues `sigma + i omega`, 1/s.
-    pub fn eigenvalues(&self) -> Vec<Complex64> {
-        self.a.complex_eigenvalues().iter().copied().collect()
+    /// Eigenvalues `sigma + i omega`, 1/s ([`bounded_eigenvalues`]); None
+    /// if the Schur iteration does not converge.
+    pub fn eigenvalues(&self) -> Option<Vec<Complex64>> {
+        bounded_eigenvalues(self.a.clone())
     }
 
     /// The exact discretization over a step h: `x(t + h) = Phi x(t)` with
@@ -477,13 +478,44 @@ pub fn real_modes(a: &DMatrix<f64>, max_condition: f64) -> Option<RealModes> {
     })
 }
 
-/// The largest real part of the eigenvalues (1/s) at speed `v`.
+/// The largest real part of the eigenvalues (1/s) at speed `v`; +infinity
+/// (unstable) if they cannot be computed, so that a flutter search errs on
+/// the side of flutter.
 pub fn max_growth(s: &Structure, fit: &RogerFit, semichord: f64, v: f64, rho: f64) -> f64 {
     assemble(s, fit, semichord, v, rho)
         .eigenvalues()
-        .iter()
-        .map(|z| z.re)
-        .fold(f64::NEG_INFINITY, f64::max)
+        .map_or(f64::INFINITY, |ev| {
+            ev.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max)
+        })
+}
+
+/// The eigenvalues of `a`: balanced (Parlett-Reinsch, a similarity by
+/// powers of two, so the eigenvalues are those of `a`), then a real Schur
+/// form with a bounded number of iterations, a second try at a looser
+/// tolerance, and the same two on `a` unbalanced (on the coarse model of
+/// `tests/fmu_timedomain.rs`, 152 states, the balanced form failed both
+/// tries at 2 of 33 speeds and `a` itself converged at once). None if `a`
+/// is not finite or no try converges. nalgebra's
+/// `complex_eigenvalues` iterates without bound and does not balance: on
+/// the full model at piston-theory points (decoupled lag states, widely
+/// spread roots) it hung.
+pub fn bounded_eigenvalues(mut a: DMatrix<f64>) -> Option<Vec<Complex64>> {
+    if a.iter().any(|v| !v.is_finite()) {
+        return None;
+    }
+    let raw = a.clone();
+    nalgebra::linalg::balancing::balance_parlett_reinsch(&mut a);
+    let n = a.nrows().max(1);
+    let tries = [
+        (&a, f64::EPSILON, 100 * n),
+        (&a, 1e-13, 400 * n),
+        (&raw, f64::EPSILON, 100 * n),
+        (&raw, 1e-13, 400 * n),
+    ];
+    let schur = tries.into_iter().find_map(|(m, eps, iterations)| {
+        nalgebra::linalg::Schur::try_new(m.clone(), eps, iterations)
+    })?;
+    Some(schur.complex_eigenvalues().iter().copied().collect())
 }
 
 /// The lowest speed in `[v_lo, v_hi]` (m/s) at which an eigenvalue's real
@@ -576,6 +608,7 @@ mod tests {
         let ss = assemble(&s, &fit, 0.5, 30.0, 0.0);
         let mut osc: Vec<Complex64> = ss
             .eigenvalues()
+            .expect("converges")
             .into_iter()
             .filter(|z| z.im > 1e-9)
             .collect();
@@ -637,7 +670,7 @@ mod tests {
         let id = (&m.inverse * &m.basis - DMatrix::<f64>::identity(n, n)).norm();
         assert!(id < 1e-12, "{id}");
         // The roots of L are those of the unreduced eigenvalue solver.
-        let mut all: Vec<Complex64> = ss.eigenvalues();
+        let mut all: Vec<Complex64> = ss.eigenvalues().expect("converges");
         for r in l.complex_eigenvalues().iter() {
             let k = all
                 .iter()
