@@ -35,7 +35,9 @@ pub struct Instance<M: Fmi2Model> {
     context: InstantiateContext,
     pub(crate) logger: CallbackLogger,
     guid: String,
-    variables: HashMap<u32, &'static Variable>,
+    /// The model's variables sorted by value reference (a binary search
+    /// per value read or set: cheaper than hashing at every call).
+    variables: Vec<(u32, &'static Variable)>,
     /// FMU states by handle; freed with the instance at the latest.
     fmu_states: HashMap<usize, Box<FmuState>>,
 }
@@ -67,10 +69,11 @@ impl<M: Fmi2Model> Instance<M> {
     /// A new instance around a freshly instantiated model, in state
     /// instantiated.
     pub fn new(model: M, context: InstantiateContext, logger: CallbackLogger) -> Self {
-        let variables = M::variables()
+        let mut variables: Vec<(u32, &'static Variable)> = M::variables()
             .iter()
             .map(|v| (v.value_reference, v))
             .collect();
+        variables.sort_by_key(|&(vr, _)| vr);
         Instance {
             magic: INSTANCE_MAGIC,
             model,
@@ -98,10 +101,17 @@ impl<M: Fmi2Model> Instance<M> {
         }
     }
 
+    /// The variable with value reference `vr`.
+    fn lookup(&self, vr: u32) -> Option<&'static Variable> {
+        self.variables
+            .binary_search_by_key(&vr, |&(r, _)| r)
+            .ok()
+            .map(|i| self.variables[i].1)
+    }
+
     fn variable(&self, vr: u32, expected: ValueType) -> Result<&'static Variable, String> {
-        let v = *self
-            .variables
-            .get(&vr)
+        let v = self
+            .lookup(vr)
             .ok_or_else(|| format!("unknown value reference {vr}"))?;
         if v.value_type != expected {
             return Err(format!(
@@ -199,7 +209,7 @@ impl<M: Fmi2Model> Instance<M> {
         for (&vr, &value) in vrs.iter().zip(values) {
             self.model
                 .validate_real(vr, value, phase)
-                .map_err(|e| format!("{} = {value} refused: {e}", self.variables[&vr].name))?;
+                .map_err(|e| format!("{} = {value} refused: {e}", self.lookup(vr).map_or("?", |v| v.name)))?;
         }
         for (&vr, &value) in vrs.iter().zip(values) {
             self.model.set_real(vr, value);
@@ -218,7 +228,7 @@ impl<M: Fmi2Model> Instance<M> {
             self.model
                 .validate_boolean(vr, value != 0, phase)
                 .map_err(|e| {
-                    format!("{} = {} refused: {e}", self.variables[&vr].name, value != 0)
+                    format!("{} = {} refused: {e}", self.lookup(vr).map_or("?", |v| v.name), value != 0)
                 })?;
         }
         for (&vr, &value) in vrs.iter().zip(values) {

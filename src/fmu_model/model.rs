@@ -134,6 +134,29 @@ impl PartialEq for Given {
     }
 }
 
+/// The pin loads of the last communication point they were read at, with
+/// what they are a function of (the deployment's q, q' and holds and the
+/// inputs, compared bit for bit; the parameters clear it): the wing at rest
+/// on its locks with the inputs held has the same loads step after step,
+/// and each root output read at one point shares them. Not state: equal
+/// whatever it holds.
+#[derive(Clone, Debug, Default)]
+struct LoadsCache(Option<(LoadsKey, PinLoads)>);
+
+/// What [`FoldingWing::loads`] depends on besides the parameters, as bits.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct LoadsKey {
+    q: [u64; 4],
+    hold: [Hold; 2],
+    inputs: [u64; 12],
+}
+
+impl PartialEq for LoadsCache {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
 /// One FoldingWing instance.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FoldingWing {
@@ -155,6 +178,9 @@ pub struct FoldingWing {
     transonic: bool,
     /// Outputs at the current communication point (cleared by any change).
     cached: Option<Outputs>,
+    /// The pin loads and what they were computed from (see
+    /// [`LoadsCache`]).
+    loads: LoadsCache,
     /// Whether building the out-of-plane model for the outputs before
     /// initialization ([`Self::early_model`]) was tried with the current
     /// parameters, and whether `out_of_plane` comes from it.
@@ -228,6 +254,7 @@ impl FoldingWing {
             out_of_plane: None,
             transonic: false,
             cached: None,
+            loads: LoadsCache::default(),
             early_tried: false,
             early: false,
         }
@@ -473,10 +500,24 @@ impl FoldingWing {
         }
     }
 
-    fn loads(&self) -> PinLoads {
+    /// The loads of the wing on the missile now (cached: [`LoadsCache`]).
+    fn loads(&mut self) -> PinLoads {
+        let s = &self.deployment.state;
+        let key = LoadsKey {
+            q: [s.q.x, s.q.y, s.qd.x, s.qd.y].map(f64::to_bits),
+            hold: s.hold,
+            inputs: self.inputs.values().map(f64::to_bits),
+        };
+        if let Some((k, loads)) = &self.loads.0 {
+            if *k == key {
+                return *loads;
+            }
+        }
         let env = self.inputs.environment();
         let dynamics = self.deployment.dynamics(&env);
-        pin_loads(&self.deployment, &env, &dynamics)
+        let loads = pin_loads(&self.deployment, &env, &dynamics);
+        self.loads.0 = Some((key, loads));
+        loads
     }
 }
 
@@ -758,6 +799,7 @@ impl Fmi2Model for FoldingWing {
             *v = value;
         } else if let Some(v) = param_slot(&mut self.params, r) {
             *v = value;
+            self.loads.0 = None;
             self.deployment = Deployment::new(self.params.clone(), self.start_time);
             self.drop_early_model();
         }
@@ -765,6 +807,7 @@ impl Fmi2Model for FoldingWing {
 
     fn set_boolean(&mut self, r: u32, value: bool) {
         self.cached = None;
+        self.loads.0 = None;
         self.drop_early_model();
         if r == vr::AEROELASTIC_ENABLED {
             self.request = if value {
@@ -780,6 +823,7 @@ impl Fmi2Model for FoldingWing {
 
     fn exit_initialization(&mut self, logger: &mut dyn Logger) -> Result<(), ModelError> {
         FoldingWing::check_parameters(&self.params)?;
+        self.loads.0 = None;
         self.deployment = Deployment::new(self.params.clone(), self.start_time);
         // An impulse set during initialization is applied at the first step.
         self.applied_impulse = 0.0;
@@ -799,7 +843,8 @@ impl Fmi2Model for FoldingWing {
         step_size: f64,
         logger: &mut dyn Logger,
     ) -> Result<StepOutcome, ModelError> {
-        let saved = (self.deployment.clone(), self.applied_impulse);
+        // Stepping changes the deployment's state only (not its parameters).
+        let saved = (self.deployment.state.clone(), self.applied_impulse);
         self.cached = None;
         let before = (self.deployment.state.q, self.deployment.state.qd);
         let mut events = Vec::new();
@@ -815,12 +860,12 @@ impl Fmi2Model for FoldingWing {
             .deployment
             .advance(current_time + step_size, &env, &mut events)
         {
-            (self.deployment, self.applied_impulse) = saved;
+            (self.deployment.state, self.applied_impulse) = saved;
             return Err(ModelError::new(format!(
                 "doStep from t = {current_time} s by {step_size} s failed: {why}; the state is that at t = {current_time} s"
             )));
         }
-        if let Some(mut oop) = self.out_of_plane.take() {
+        if self.out_of_plane.is_some() {
             // The schedule of the step: the inputs of the communication
             // point and the configuration at the middle of the step (the
             // mean of its ends; exact once the wing is locked).
@@ -832,22 +877,23 @@ impl Fmi2Model for FoldingWing {
                 ..self.schedule_now()
             };
             let forcing = self.forcing(mid(before.1.x, s.qd.x), mid(before.1.y, s.qd.y));
+            let at_rest = before.0 == s.q;
+            // (Stepped in place: the instance's out-of-plane part is large.)
+            let oop = self.out_of_plane.as_mut().expect("checked");
             // A wing at rest over the step (on its locks, say) is in its
             // configuration exactly: matrices computed on the way there,
             // within the schedule tolerance, would otherwise serve it for
             // good (issue 7: the deployed wing kept those of short of the
             // locks).
-            if before.0 == s.q {
+            if at_rest {
                 if let (Some((at, _, _)), _) = oop.cache_keys() {
                     if (at.theta1, at.phi) != (schedule.theta1, schedule.phi) {
                         oop.invalidate();
                     }
                 }
             }
-            let advanced = oop.advance(step_size, &schedule, &forcing);
-            self.out_of_plane = Some(oop);
-            if let Err(why) = advanced {
-                (self.deployment, self.applied_impulse) = saved;
+            if let Err(why) = oop.advance(step_size, &schedule, &forcing) {
+                (self.deployment.state, self.applied_impulse) = saved;
                 return Err(ModelError::new(format!(
                     "doStep from t = {current_time} s by {step_size} s failed in the out-of-plane model: {why}; the state is that at t = {current_time} s"
                 )));

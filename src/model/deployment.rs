@@ -346,17 +346,20 @@ impl Deployment {
     }
 
     fn apply_time_events(&mut self, events: &mut Vec<Event>) {
-        let p = self.params.clone();
+        let p = &self.params;
         let t = self.state.time;
-        if self.state.hold[1] == Hold::Latch
-            && self.state.released_at.is_none()
-            && p.latch_release_time <= t
+        let (release_time, impulse, fire_time) = (
+            p.latch_release_time,
+            p.actuator_impulse,
+            p.actuator_fire_time,
+        );
+        if self.state.hold[1] == Hold::Latch && self.state.released_at.is_none() && release_time <= t
         {
             self.release(events);
         }
-        if !self.state.charge_fired && p.actuator_impulse > 0.0 && p.actuator_fire_time <= t {
+        if !self.state.charge_fired && impulse > 0.0 && fire_time <= t {
             self.state.charge_fired = true;
-            self.apply_impulse(p.actuator_impulse, true, events);
+            self.apply_impulse(impulse, true, events);
         }
     }
 

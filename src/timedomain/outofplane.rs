@@ -742,6 +742,39 @@ struct Work {
     /// The schedule, forcing, stored state and outputs of the last
     /// corrected step's outputs ([`OutOfPlane::outputs`]).
     last: Option<LastOutputs>,
+    /// The missile's inertial forces (n) at the configuration and forcing
+    /// of `inertial_of` ([`OutOfPlaneModel::inertial_forces_into`] is a
+    /// function of them alone: reused when they repeat bit for bit).
+    inertial: DVector<f64>,
+    inertial_of: Option<((u64, u64), Forcing)>,
+    /// Blocks of the modal step whose coordinates in the stored state are
+    /// a fixed point of the block's map (`fixed_valid[k]`): mapped onto
+    /// themselves, bit for bit, by its exp(L_k h) and its share of Gamma
+    /// g, so a block found on one (a lag block settles within some 100
+    /// steps of held inputs) is not multiplied again while the step
+    /// (`fixed_generation`), Gamma g and the stored state
+    /// ([`OutOfPlane::unsettle`] where it is changed otherwise) stay.
+    fixed_valid: Vec<bool>,
+    /// When each block's `fixed_valid` was set: a number drawn from
+    /// `stamps`, never reused, so that a block whose fixed point is still
+    /// valid with the same stamp holds the same coordinates.
+    fixed_stamp: Vec<u64>,
+    stamps: u64,
+    fixed_generation: u64,
+    /// The blocks (first coordinate, size) a partial modal step moved.
+    moved: Vec<(usize, usize)>,
+    /// The outputs' C V zeta by block of the modal step: `block_out[k]`
+    /// is block k's columns of C V (of `block_cv`) times its coordinates
+    /// while they sat on the fixed point of stamp `block_stamp[k]`
+    /// (`fixed_stamp`), reused while that holds; the blocks are summed in
+    /// their order, so the outputs are a function of the state.
+    block_out: Vec<[f64; OUTPUTS]>,
+    block_stamp: Vec<u64>,
+    block_cv: (u64, u64),
+    /// D g of the outputs for the forces `dg_of` and the maps of
+    /// generation `dg_maps` (reused when both repeat).
+    dg_of: DVector<f64>,
+    dg_maps: Option<u64>,
 }
 
 impl Work {
@@ -777,8 +810,60 @@ impl Work {
             delta: DVector::zeros(ns),
             xs: DVector::zeros(ns),
             last: None,
+            inertial: DVector::zeros(n),
+            inertial_of: None,
+            fixed_valid: Vec::new(),
+            fixed_stamp: Vec::new(),
+            stamps: 0,
+            moved: Vec::new(),
+            fixed_generation: 0,
+            block_out: Vec::new(),
+            block_stamp: Vec::new(),
+            block_cv: (0, 0),
+            dg_of: DVector::zeros(n),
+            dg_maps: None,
         }
     }
+
+    /// [`forces_into`] into `g`, with the inertial forces reused when the
+    /// configuration and the forcing repeat (the same bits).
+    fn forces(&mut self, model: &OutOfPlaneModel, s: &Schedule, f: &Forcing, f_alpha: &DVector<f64>) {
+        let key = ((s.theta1.to_bits(), s.phi.to_bits()), *f);
+        let known = self
+            .inertial_of
+            .as_ref()
+            .is_some_and(|(k, kf)| *k == key.0 && same_forcing(kf, f));
+        if !known {
+            model.inertial_forces_into(s, f, &mut self.inertial);
+            self.inertial_of = Some(key);
+        }
+        self.g.copy_from(&self.inertial);
+        if f.incidence != 0.0 && s.speed > 0.0 {
+            self.g.axpy(s.dynamic_pressure() * f.incidence, f_alpha, 1.0);
+        }
+    }
+}
+
+/// Whether two forcings are the same bits.
+fn same_forcing(a: &Forcing, b: &Forcing) -> bool {
+    let bits = |f: &Forcing| {
+        [
+            f.incidence,
+            f.specific_force_z,
+            f.body_rate[0],
+            f.body_rate[1],
+            f.body_rate[2],
+            f.theta1_dot,
+            f.phi_dot,
+        ]
+        .map(f64::to_bits)
+    };
+    bits(a) == bits(b)
+}
+
+/// Whether two slices hold the same bits.
+fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
 }
 
 /// The step generation, schedule, forcing and stored state of a corrected
@@ -855,7 +940,14 @@ impl OutOfPlane {
     /// The stored state to overwrite (restoring a serialized state, before
     /// [`Self::restore_caches`] with the keys saved with it).
     pub fn stored_state_mut(&mut self) -> &mut DVector<f64> {
+        self.unsettle();
         &mut self.state
+    }
+
+    /// Forget which blocks of the modal step are on their fixed points
+    /// (the stored state changes other than by a step).
+    fn unsettle(&mut self) {
+        self.work.fixed_valid.clear();
     }
 
     /// Advance by `h` > 0 with the schedule and the forcing held.
@@ -924,19 +1016,18 @@ impl OutOfPlane {
         if correction.is_some() {
             w.prepare(&self.model, s)?;
         }
-        let f_alpha = match (correction, &w.accel) {
+        let accel = w.accel.take();
+        let f_alpha = match (correction, &accel) {
             (Some(_), Some(a)) => &a.f_alpha,
             _ => &st.f_alpha,
         };
-        forces_into(&self.model, s, f, f_alpha, &mut w.g);
+        w.forces(&self.model, s, f, f_alpha);
+        w.accel = accel;
         // With the inputs held the forces repeat bit for bit: Gamma g is
         // then reused (the same bits as recomputing it).
-        let same = |a: &DVector<f64>, b: &DVector<f64>| {
-            a.iter()
-                .zip(b.iter())
-                .all(|(x, y)| x.to_bits() == y.to_bits())
-        };
-        let reuse = w.gamma_valid && same(&w.gamma_of, &w.g);
+        let reuse = w.gamma_valid && same_bits(w.gamma_of.as_slice(), w.g.as_slice());
+        // Whether the step wrote only the blocks in `w.moved` (modal).
+        let mut partial = false;
         match &st.map {
             Map::Dense { transition, input } => {
                 // x <- Phi x + Gamma g, into a preallocated buffer.
@@ -976,13 +1067,38 @@ impl OutOfPlane {
                         );
                     }
                 }
-                for (&(o, size), d) in blocks.iter().zip(decay) {
+                // A block of the stored state on a fixed point of its map
+                // (found with this step and this Gamma g, the state not
+                // changed since) stays there: not multiplied, not written.
+                let track = correction.is_none() && !fresh;
+                if !(track && reuse && w.fixed_generation == self.generation.0)
+                    || w.fixed_valid.len() != blocks.len()
+                {
+                    w.fixed_valid.clear();
+                    w.fixed_valid.resize(blocks.len(), false);
+                    w.fixed_stamp.resize(blocks.len(), 0);
+                    w.fixed_generation = self.generation.0;
+                }
+                w.moved.clear();
+                for (k, (&(o, size), d)) in blocks.iter().zip(decay).enumerate() {
+                    if w.fixed_valid[k] {
+                        continue;
+                    }
+                    let z = &state.as_slice()[o..o + size];
                     let next = &mut w.next.as_mut_slice()[o..o + size];
-                    block_times(d, size, &state.as_slice()[o..o + size], next);
+                    block_times(d, size, z, next);
                     for (v, g) in next.iter_mut().zip(&w.gamma_g.as_slice()[o..o + size]) {
                         *v += g;
                     }
+                    if track && same_bits(next, z) {
+                        w.fixed_valid[k] = true;
+                        w.stamps += 1;
+                        w.fixed_stamp[k] = w.stamps;
+                    } else {
+                        w.moved.push((o, size));
+                    }
                 }
+                partial = track;
                 if let (Some(c), Some(at)) = (correction, &w.accel) {
                     // As the dense step's, with x = V zeta and Psi1, Psi2
                     // taken into the modal coordinates.
@@ -1003,11 +1119,22 @@ impl OutOfPlane {
             w.gamma_of.copy_from(&w.g);
             w.gamma_valid = true;
         }
-        if w.next.iter().any(|v| !v.is_finite()) {
+        // A partial modal step wrote only the blocks that moved (the others
+        // are on their fixed points, finite since they were reached).
+        let finite = |v: &[f64]| v.iter().fold(true, |ok, x| ok & x.is_finite());
+        let ok = if partial {
+            w.moved
+                .iter()
+                .all(|&(o, size)| finite(&w.next.as_slice()[o..o + size]))
+        } else {
+            finite(w.next.as_slice())
+        };
+        if !ok {
             // Nothing changed (a staged discretization's Gamma g is dropped).
             if fresh {
                 w.gamma_valid = false;
             }
+            w.fixed_valid.clear();
             return Err("the out-of-plane state is no longer finite".into());
         }
         match staged {
@@ -1018,7 +1145,15 @@ impl OutOfPlane {
             }
             None => self.step.as_mut().expect("not fresh").repeats = repeats,
         }
-        std::mem::swap(&mut self.state, &mut self.work.next);
+        if partial {
+            let w = &mut self.work;
+            for &(o, size) in &w.moved {
+                self.state.as_mut_slice()[o..o + size]
+                    .copy_from_slice(&w.next.as_slice()[o..o + size]);
+            }
+        } else {
+            std::mem::swap(&mut self.state, &mut self.work.next);
+        }
         Ok(())
     }
 
@@ -1195,9 +1330,13 @@ impl OutOfPlane {
                     .lu()
                     .solve(&dx)
                     .ok_or("the modal basis is singular")?;
+                self.unsettle();
                 self.state += dz;
             }
-            _ => self.state += dx,
+            _ => {
+                self.unsettle();
+                self.state += dx;
+            }
         }
         self.maps = None;
         Ok(())
@@ -1264,6 +1403,7 @@ impl OutOfPlane {
         };
         self.generation.0 += 1;
         self.work.gamma_valid = false;
+        self.unsettle();
         self.maps = match maps {
             Some(s) => Some(Box::new(self.model.output_maps(&s)?)),
             None => None,
@@ -1275,6 +1415,7 @@ impl OutOfPlane {
     /// Forget the cached discretization (after the state is restored, say);
     /// the state is kept (as x).
     pub fn invalidate(&mut self) {
+        self.unsettle();
         self.state = self.x();
         self.step = None;
         self.generation.0 += 1;
@@ -1347,20 +1488,58 @@ impl OutOfPlane {
         }
         let maps = self.maps.as_ref().expect("just set");
         let w = &mut self.work;
-        forces_into(&self.model, s, f, &maps.f_alpha, &mut w.g);
+        w.forces(&self.model, s, f, &maps.f_alpha);
         // y = C x + D g + e alpha, without allocating; C x = (C V) zeta
         // from modal coordinates.
         match self.step.as_deref().map(|st| &st.map) {
-            Some(Map::Modal { basis, .. }) => {
+            Some(Map::Modal { basis, blocks, .. }) => {
                 if w.cv.as_ref().is_none_or(|(g, _)| *g != self.generation) {
                     w.cv = Some((self.generation, &maps.c * basis));
                 }
                 let cv = &w.cv.as_ref().expect("just set").1;
-                w.cx.gemv(1.0, cv, &self.state, 0.0);
+                // By block, a block's share kept while it sits on one
+                // fixed point (a settled lag block's), summed in block order.
+                if w.block_cv != self.generation || w.block_stamp.len() != blocks.len() {
+                    w.block_stamp.clear();
+                    w.block_stamp.resize(blocks.len(), 0);
+                    w.block_out.resize(blocks.len(), [0.0; OUTPUTS]);
+                    w.block_cv = self.generation;
+                }
+                let fixed = w.fixed_valid.len() == blocks.len()
+                    && w.fixed_generation == self.generation.0;
+                let mut y = [0.0; OUTPUTS];
+                for (k, &(o, size)) in blocks.iter().enumerate() {
+                    let stamp = if fixed && w.fixed_valid[k] {
+                        w.fixed_stamp[k]
+                    } else {
+                        0
+                    };
+                    if stamp == 0 || w.block_stamp[k] != stamp {
+                        let z = &self.state.as_slice()[o..o + size];
+                        let mut c = [0.0; OUTPUTS];
+                        for (j, &zj) in z.iter().enumerate() {
+                            let col = &cv.as_slice()[(o + j) * OUTPUTS..(o + j + 1) * OUTPUTS];
+                            for (ci, &a) in c.iter_mut().zip(col) {
+                                *ci += a * zj;
+                            }
+                        }
+                        w.block_out[k] = c;
+                        w.block_stamp[k] = stamp;
+                    }
+                    for (yi, ci) in y.iter_mut().zip(&w.block_out[k]) {
+                        *yi += ci;
+                    }
+                }
+                w.cx.copy_from_slice(&y);
             }
             _ => w.cx.gemv(1.0, &maps.c, &self.state, 0.0),
         }
-        w.dg.gemv(1.0, &maps.d, &w.g, 0.0);
+        // D g, kept while the forces and the maps repeat.
+        if w.dg_maps != Some(self.generation.1) || !same_bits(w.dg_of.as_slice(), w.g.as_slice()) {
+            w.dg.gemv(1.0, &maps.d, &w.g, 0.0);
+            w.dg_of.copy_from(&w.g);
+            w.dg_maps = Some(self.generation.1);
+        }
         let y: [f64; OUTPUTS] =
             std::array::from_fn(|i| w.cx[i] + w.dg[i] + maps.e[i] * f.incidence);
         Ok(Outputs::from_array(y))
