@@ -910,3 +910,54 @@ fn the_modal_step_is_corrected_as_the_dense_one() {
     println!("modal against dense, corrected: {d:.1e}");
     assert!(d < 1e-8, "{d:e}");
 }
+
+/// With the inputs held, blocks of the modal step that reach a fixed point
+/// (bit for bit) are copied instead of multiplied, and the outputs reuse
+/// their share: the states and the outputs are the same bits as those of
+/// a step that multiplies every block and sums every share (the same
+/// instance with that knowledge dropped before each step:
+/// `stored_state_mut`), on the shipped database.
+#[test]
+fn settled_modal_blocks_are_skipped_without_changing_a_bit() {
+    use foldingwing::structure::PlateId;
+    use foldingwing::timedomain::outofplane::{Forcing, OutOfPlane, MODAL_AFTER};
+    // The shipped database's model at bench_fmu's deployed case (the
+    // coarse one's eigenvectors in air do not pass the modal gate).
+    let Some(m) = shipped_model().map(Arc::new) else {
+        return;
+    };
+    let p = Params::default();
+    let s = Schedule {
+        theta1: p.lock_theta1,
+        phi: p.lock_phi,
+        speed: 250.0,
+        density: 1.1,
+        sound_speed: 340.29,
+    };
+    let f = Forcing {
+        incidence: 0.02,
+        specific_force_z: 50.0,
+        ..Forcing::default()
+    };
+    let h = 1e-3;
+    let mut a = OutOfPlane::new(m);
+    a.apply_point_impulse(&s, PlateId::Outer, 0.1, 0.0, 0.01)
+        .unwrap();
+    let mut b = a.clone();
+    let mut most = 0;
+    for i in 0..MODAL_AFTER as usize + 3000 {
+        a.advance(h, &s, &f).unwrap();
+        b.stored_state_mut();
+        b.advance(h, &s, &f).unwrap();
+        let bits =
+            |o: &OutOfPlane| -> Vec<u64> { o.stored_state().iter().map(|v| v.to_bits()).collect() };
+        assert_eq!(bits(&a), bits(&b), "step {i}");
+        let (ya, yb) = (a.outputs(&s, &f).unwrap(), b.outputs(&s, &f).unwrap());
+        assert_eq!(format!("{ya:?}"), format!("{yb:?}"), "step {i}");
+        most = most.max(a.settled_blocks().0);
+    }
+    assert!(a.is_modal());
+    let (_, blocks) = a.settled_blocks();
+    println!("settled: up to {most} of {blocks} blocks");
+    assert!(most > 0, "no block settled");
+}

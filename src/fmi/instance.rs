@@ -35,12 +35,19 @@ pub struct Instance<M: Fmi2Model> {
     context: InstantiateContext,
     pub(crate) logger: CallbackLogger,
     guid: String,
-    /// The model's variables sorted by value reference (a binary search
-    /// per value read or set: cheaper than hashing at every call).
+    /// The model's variables sorted by value reference, and their index
+    /// there by value reference when the references are small (a look-up
+    /// per value read or set, cheaper than hashing at every call; else a
+    /// binary search).
     variables: Vec<(u32, &'static Variable)>,
+    by_reference: Vec<u32>,
     /// FMU states by handle; freed with the instance at the latest.
     fmu_states: HashMap<usize, Box<FmuState>>,
 }
+
+/// Value references below this are looked up in a table
+/// (`Instance::by_reference`).
+const DIRECT_REFERENCES: u32 = 1 << 16;
 
 fn status_code(status: fmi2Status) -> u8 {
     match status {
@@ -74,6 +81,15 @@ impl<M: Fmi2Model> Instance<M> {
             .map(|v| (v.value_reference, v))
             .collect();
         variables.sort_by_key(|&(vr, _)| vr);
+        let mut by_reference = Vec::new();
+        if let Some(&(top, _)) = variables.last() {
+            if top < DIRECT_REFERENCES {
+                by_reference = vec![u32::MAX; top as usize + 1];
+                for (i, &(vr, _)) in variables.iter().enumerate() {
+                    by_reference[vr as usize] = i as u32;
+                }
+            }
+        }
         Instance {
             magic: INSTANCE_MAGIC,
             model,
@@ -83,6 +99,7 @@ impl<M: Fmi2Model> Instance<M> {
             logger,
             guid: M::guid(),
             variables,
+            by_reference,
             fmu_states: HashMap::new(),
         }
     }
@@ -103,6 +120,10 @@ impl<M: Fmi2Model> Instance<M> {
 
     /// The variable with value reference `vr`.
     fn lookup(&self, vr: u32) -> Option<&'static Variable> {
+        if !self.by_reference.is_empty() {
+            let i = *self.by_reference.get(vr as usize)?;
+            return self.variables.get(i as usize).map(|&(_, v)| v);
+        }
         self.variables
             .binary_search_by_key(&vr, |&(r, _)| r)
             .ok()
@@ -207,9 +228,12 @@ impl<M: Fmi2Model> Instance<M> {
             }
         }
         for (&vr, &value) in vrs.iter().zip(values) {
-            self.model
-                .validate_real(vr, value, phase)
-                .map_err(|e| format!("{} = {value} refused: {e}", self.lookup(vr).map_or("?", |v| v.name)))?;
+            self.model.validate_real(vr, value, phase).map_err(|e| {
+                format!(
+                    "{} = {value} refused: {e}",
+                    self.lookup(vr).map_or("?", |v| v.name)
+                )
+            })?;
         }
         for (&vr, &value) in vrs.iter().zip(values) {
             self.model.set_real(vr, value);
@@ -228,7 +252,11 @@ impl<M: Fmi2Model> Instance<M> {
             self.model
                 .validate_boolean(vr, value != 0, phase)
                 .map_err(|e| {
-                    format!("{} = {} refused: {e}", self.lookup(vr).map_or("?", |v| v.name), value != 0)
+                    format!(
+                        "{} = {} refused: {e}",
+                        self.lookup(vr).map_or("?", |v| v.name),
+                        value != 0
+                    )
                 })?;
         }
         for (&vr, &value) in vrs.iter().zip(values) {

@@ -865,21 +865,20 @@ impl Fmi2Model for FoldingWing {
                 "doStep from t = {current_time} s by {step_size} s failed: {why}; the state is that at t = {current_time} s"
             )));
         }
-        if self.out_of_plane.is_some() {
-            // The schedule of the step: the inputs of the communication
-            // point and the configuration at the middle of the step (the
-            // mean of its ends; exact once the wing is locked).
-            let s = &self.deployment.state;
-            let mid = |a: f64, b: f64| 0.5 * (a + b);
-            let schedule = Schedule {
-                theta1: mid(before.0.x, s.q.x),
-                phi: mid(before.0.y, s.q.y),
-                ..self.schedule_now()
-            };
-            let forcing = self.forcing(mid(before.1.x, s.qd.x), mid(before.1.y, s.qd.y));
-            let at_rest = before.0 == s.q;
-            // (Stepped in place: the instance's out-of-plane part is large.)
-            let oop = self.out_of_plane.as_mut().expect("checked");
+        // The schedule of the step: the inputs of the communication point
+        // and the configuration at the middle of the step (the mean of its
+        // ends; exact once the wing is locked).
+        let s = &self.deployment.state;
+        let mid = |a: f64, b: f64| 0.5 * (a + b);
+        let schedule = Schedule {
+            theta1: mid(before.0.x, s.q.x),
+            phi: mid(before.0.y, s.q.y),
+            ..self.schedule_now()
+        };
+        let forcing = self.forcing(mid(before.1.x, s.qd.x), mid(before.1.y, s.qd.y));
+        let at_rest = before.0 == s.q;
+        // (Stepped in place: the instance's out-of-plane part is large.)
+        if let Some(oop) = &mut self.out_of_plane {
             // A wing at rest over the step (on its locks, say) is in its
             // configuration exactly: matrices computed on the way there,
             // within the schedule tolerance, would otherwise serve it for

@@ -353,7 +353,9 @@ impl Deployment {
             p.actuator_impulse,
             p.actuator_fire_time,
         );
-        if self.state.hold[1] == Hold::Latch && self.state.released_at.is_none() && release_time <= t
+        if self.state.hold[1] == Hold::Latch
+            && self.state.released_at.is_none()
+            && release_time <= t
         {
             self.release(events);
         }

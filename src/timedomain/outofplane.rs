@@ -771,6 +771,10 @@ struct Work {
     block_out: Vec<[f64; OUTPUTS]>,
     block_stamp: Vec<u64>,
     block_cv: (u64, u64),
+    /// Sums of `block_out` over groups of [`GROUP`] consecutive blocks
+    /// (valid when `group_valid`).
+    group_out: Vec<[f64; OUTPUTS]>,
+    group_valid: Vec<bool>,
     /// D g of the outputs for the forces `dg_of` and the maps of
     /// generation `dg_maps` (reused when both repeat).
     dg_of: DVector<f64>,
@@ -819,6 +823,8 @@ impl Work {
             fixed_generation: 0,
             block_out: Vec::new(),
             block_stamp: Vec::new(),
+            group_out: Vec::new(),
+            group_valid: Vec::new(),
             block_cv: (0, 0),
             dg_of: DVector::zeros(n),
             dg_maps: None,
@@ -827,7 +833,13 @@ impl Work {
 
     /// [`forces_into`] into `g`, with the inertial forces reused when the
     /// configuration and the forcing repeat (the same bits).
-    fn forces(&mut self, model: &OutOfPlaneModel, s: &Schedule, f: &Forcing, f_alpha: &DVector<f64>) {
+    fn forces(
+        &mut self,
+        model: &OutOfPlaneModel,
+        s: &Schedule,
+        f: &Forcing,
+        f_alpha: &DVector<f64>,
+    ) {
         let key = ((s.theta1.to_bits(), s.phi.to_bits()), *f);
         let known = self
             .inertial_of
@@ -839,7 +851,8 @@ impl Work {
         }
         self.g.copy_from(&self.inertial);
         if f.incidence != 0.0 && s.speed > 0.0 {
-            self.g.axpy(s.dynamic_pressure() * f.incidence, f_alpha, 1.0);
+            self.g
+                .axpy(s.dynamic_pressure() * f.incidence, f_alpha, 1.0);
         }
     }
 }
@@ -861,9 +874,14 @@ fn same_forcing(a: &Forcing, b: &Forcing) -> bool {
     bits(a) == bits(b)
 }
 
-/// Whether two slices hold the same bits.
+/// Whether two slices hold the same bits (without an early exit, so that
+/// the comparison vectorizes).
 fn same_bits(a: &[f64], b: &[f64]) -> bool {
-    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+    a.len() == b.len()
+        && a.iter()
+            .zip(b)
+            .fold(0u64, |acc, (x, y)| acc | (x.to_bits() ^ y.to_bits()))
+            == 0
 }
 
 /// The step generation, schedule, forcing and stored state of a corrected
@@ -872,6 +890,10 @@ type LastOutputs = (u64, Schedule, Forcing, DVector<f64>, [f64; OUTPUTS]);
 
 /// Number of rows of the output maps (the fields of [`Outputs`]).
 const OUTPUTS: usize = 10;
+
+/// Blocks of the modal step per group of the outputs' sum
+/// ([`OutOfPlane::outputs`]).
+const GROUP: usize = 8;
 
 impl PartialEq for OutOfPlane {
     fn eq(&self, other: &Self) -> bool {
@@ -942,6 +964,20 @@ impl OutOfPlane {
     pub fn stored_state_mut(&mut self) -> &mut DVector<f64> {
         self.unsettle();
         &mut self.state
+    }
+
+    /// How many blocks of the modal step sit on their fixed points (are
+    /// copied, not multiplied, while the step and the forces stay; for
+    /// tests and benchmarks), and how many blocks it has.
+    pub fn settled_blocks(&self) -> (usize, usize) {
+        match self.step.as_deref().map(|st| &st.map) {
+            Some(Map::Modal { blocks, .. }) if self.work.fixed_generation == self.generation.0 => (
+                self.work.fixed_valid.iter().filter(|&&v| v).count(),
+                blocks.len(),
+            ),
+            Some(Map::Modal { blocks, .. }) => (0, blocks.len()),
+            _ => (0, 0),
+        }
     }
 
     /// Forget which blocks of the modal step are on their fixed points
@@ -1503,31 +1539,57 @@ impl OutOfPlane {
                     w.block_stamp.clear();
                     w.block_stamp.resize(blocks.len(), 0);
                     w.block_out.resize(blocks.len(), [0.0; OUTPUTS]);
+                    w.group_valid.clear();
                     w.block_cv = self.generation;
                 }
-                let fixed = w.fixed_valid.len() == blocks.len()
-                    && w.fixed_generation == self.generation.0;
+                let fixed =
+                    w.fixed_valid.len() == blocks.len() && w.fixed_generation == self.generation.0;
+                // Summed by groups of GROUP blocks, a group's sum kept while
+                // none of its blocks changed: the order of the additions is
+                // the same either way.
+                let groups = blocks.len().div_ceil(GROUP);
+                if w.group_out.len() != groups || w.group_valid.len() != groups {
+                    w.group_out.clear();
+                    w.group_out.resize(groups, [0.0; OUTPUTS]);
+                    w.group_valid.clear();
+                    w.group_valid.resize(groups, false);
+                }
                 let mut y = [0.0; OUTPUTS];
-                for (k, &(o, size)) in blocks.iter().enumerate() {
-                    let stamp = if fixed && w.fixed_valid[k] {
-                        w.fixed_stamp[k]
-                    } else {
-                        0
-                    };
-                    if stamp == 0 || w.block_stamp[k] != stamp {
-                        let z = &self.state.as_slice()[o..o + size];
-                        let mut c = [0.0; OUTPUTS];
-                        for (j, &zj) in z.iter().enumerate() {
-                            let col = &cv.as_slice()[(o + j) * OUTPUTS..(o + j + 1) * OUTPUTS];
-                            for (ci, &a) in c.iter_mut().zip(col) {
-                                *ci += a * zj;
+                for (gi, group) in blocks.chunks(GROUP).enumerate() {
+                    let mut changed = !w.group_valid[gi];
+                    for (kk, &(o, size)) in group.iter().enumerate() {
+                        let k = gi * GROUP + kk;
+                        let stamp = if fixed && w.fixed_valid[k] {
+                            w.fixed_stamp[k]
+                        } else {
+                            0
+                        };
+                        if stamp == 0 || w.block_stamp[k] != stamp {
+                            let z = &self.state.as_slice()[o..o + size];
+                            let mut c = [0.0; OUTPUTS];
+                            for (j, &zj) in z.iter().enumerate() {
+                                let col = &cv.as_slice()[(o + j) * OUTPUTS..(o + j + 1) * OUTPUTS];
+                                for (ci, &a) in c.iter_mut().zip(col) {
+                                    *ci += a * zj;
+                                }
+                            }
+                            w.block_out[k] = c;
+                            w.block_stamp[k] = stamp;
+                            changed = true;
+                        }
+                    }
+                    if changed {
+                        let mut p = [0.0; OUTPUTS];
+                        for k in gi * GROUP..gi * GROUP + group.len() {
+                            for (pi, ci) in p.iter_mut().zip(&w.block_out[k]) {
+                                *pi += ci;
                             }
                         }
-                        w.block_out[k] = c;
-                        w.block_stamp[k] = stamp;
+                        w.group_out[gi] = p;
+                        w.group_valid[gi] = true;
                     }
-                    for (yi, ci) in y.iter_mut().zip(&w.block_out[k]) {
-                        *yi += ci;
+                    for (yi, pi) in y.iter_mut().zip(&w.group_out[gi]) {
+                        *yi += pi;
                     }
                 }
                 w.cx.copy_from_slice(&y);
