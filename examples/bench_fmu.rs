@@ -179,13 +179,29 @@ fn rel_errors(a: &[Vec<f64>], b: &[Vec<f64>]) -> Vec<f64> {
         .collect()
 }
 
-/// CPU time of this thread, s (/proc/thread-self/schedstat: on-CPU ns):
+/// CPU time of this thread, s (`clock_gettime(CLOCK_THREAD_CPUTIME_ID)`):
 /// on a shared machine the wall time also counts the waits for a core.
+/// (/proc/thread-self/schedstat, read before, advanced here only at the
+/// scheduler's 4 ms ticks: a baseline of a few ms read as 0, "inf".)
 fn cpu_seconds() -> f64 {
-    std::fs::read_to_string("/proc/thread-self/schedstat")
-        .ok()
-        .and_then(|s| s.split_whitespace().next()?.parse::<f64>().ok())
-        .map_or(f64::NAN, |ns| ns * 1e-9)
+    #[repr(C)]
+    struct Timespec {
+        tv_sec: i64,
+        tv_nsec: i64,
+    }
+    unsafe extern "C" {
+        fn clock_gettime(clock: i32, tp: *mut Timespec) -> i32;
+    }
+    const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
+    let mut ts = Timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `ts` is a valid timespec to write.
+    if unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) } != 0 {
+        return f64::NAN;
+    }
+    ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
 }
 
 /// Wall and CPU time of a timed part, s.
@@ -280,7 +296,7 @@ fn main() -> Result<(), Error> {
     let args: Vec<String> = std::env::args().collect();
     let path = args.get(1).map_or("build/FoldingWing.fmu", |s| s.as_str());
     // The constant-input case runs this long (the others 0.2 s): a
-    // baseline step takes about 1.5 us, and the CPU clock ticks in ms.
+    // baseline step takes some 0.1 us (1.5 us before the held-input fast path).
     let span: f64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(30.0);
     let fmu = Fmu::load(path)?;
     {
