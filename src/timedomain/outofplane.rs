@@ -1126,7 +1126,8 @@ impl OutOfPlane {
                     for (v, g) in next.iter_mut().zip(&w.gamma_g.as_slice()[o..o + size]) {
                         *v += g;
                     }
-                    if track && same_bits(next, z) {
+                    // (Finite, so that the check below may skip it.)
+                    if track && same_bits(next, z) && next.iter().all(|v| v.is_finite()) {
                         w.fixed_valid[k] = true;
                         w.stamps += 1;
                         w.fixed_stamp[k] = w.stamps;
