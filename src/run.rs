@@ -131,6 +131,18 @@ pub fn set_by_name(model: &mut FoldingWing, name: &str, value: f64) -> Result<()
         ValueType::Boolean => {
             model.set_boolean(var.value_reference, value != 0.0);
         }
+        ValueType::Integer => {
+            if !var.in_range(value) || value.fract() != 0.0 {
+                return Err(format!(
+                    "{name} = {value} is not an integer in its range {}",
+                    var.range_text()
+                ));
+            }
+            model
+                .validate_integer(var.value_reference, value as i32, Phase::Instantiated)
+                .map_err(|e| e.message)?;
+            model.set_integer(var.value_reference, value as i32);
+        }
         ValueType::Real => {
             if !var.in_range(value) {
                 return Err(format!(
@@ -157,6 +169,7 @@ fn sample(model: &mut FoldingWing, t: f64) -> Vec<f64> {
         row.push(match v.value_type {
             ValueType::Real => model.get_real(v.value_reference),
             ValueType::Boolean => model.get_boolean(v.value_reference) as u8 as f64,
+            ValueType::Integer => f64::from(model.get_integer(v.value_reference)),
         });
     }
     row

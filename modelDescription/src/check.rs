@@ -106,6 +106,15 @@ pub fn check_table(info: &ModelInfo) -> Result<(), DescriptionError> {
         }
 
         match v.value_type {
+            ValueType::Integer => {
+                if !v.unit.is_empty() || v.display_unit.is_some() {
+                    return err("an Integer here has no unit".into());
+                }
+                let integral = |x: f64| !x.is_finite() || x.fract() == 0.0;
+                if !(integral(v.start) && integral(v.min) && integral(v.max)) {
+                    return err("an Integer's start, min and max must be integers".into());
+                }
+            }
             ValueType::Boolean => {
                 if !v.unit.is_empty() || v.display_unit.is_some() {
                     return err("a Boolean has no unit".into());
@@ -195,7 +204,8 @@ pub(crate) fn effective_initial(causality: Causality, initial: Option<Initial>) 
 fn value_type_rank(t: ValueType) -> u8 {
     match t {
         ValueType::Real => 0,
-        ValueType::Boolean => 1,
+        ValueType::Integer => 1,
+        ValueType::Boolean => 2,
     }
 }
 

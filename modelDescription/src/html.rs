@@ -141,6 +141,7 @@ fn type_text(t: ValueType) -> &'static str {
     match t {
         ValueType::Real => "Real",
         ValueType::Boolean => "Boolean",
+        ValueType::Integer => "Integer",
     }
 }
 

@@ -280,6 +280,19 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
                 };
                 empty(w, "Boolean", &typed)
             }
+            ValueType::Integer => {
+                let mut typed = Vec::new();
+                if v.min.is_finite() {
+                    typed.push(("min", format!("{}", v.min as i64)));
+                }
+                if v.max.is_finite() {
+                    typed.push(("max", format!("{}", v.max as i64)));
+                }
+                if start {
+                    typed.push(("start", format!("{}", v.start as i64)));
+                }
+                empty(w, "Integer", &typed)
+            }
         }),
     )
 }

@@ -34,6 +34,7 @@ use super::bindings::{
 use super::instance::{Instance, INSTANCE_MAGIC};
 use super::logging::CallbackLogger;
 use super::model::{Fmi2Model, InstantiateContext};
+use super::variable::ValueType;
 use super::resource_uri::resource_dir;
 use super::state::{legal, State, StateMask};
 
@@ -472,11 +473,16 @@ pub unsafe fn get_integer<M: Fmi2Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    _value: *mut fmi2Integer,
+    value: *mut fmi2Integer,
 ) -> fmi2Status {
     unsafe {
-        with_instance::<M>(c, "fmi2GetInteger", legal::GET, |_| {
-            no_variables_of_type("Integer", slice(vr, nvr, "vr[]")?)
+        with_instance::<M>(c, "fmi2GetInteger", legal::GET, |inst| {
+            let vrs = slice(vr, nvr, "vr[]")?;
+            if !inst.has_type(ValueType::Integer) {
+                return no_variables_of_type("Integer", vrs);
+            }
+            let out = slice_mut(value, nvr, "value[]")?;
+            inst.get_integer(vrs, out).map(|()| S::fmi2OK)
         })
     }
 }
@@ -487,11 +493,18 @@ pub unsafe fn set_integer<M: Fmi2Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    _value: *const fmi2Integer,
+    value: *const fmi2Integer,
 ) -> fmi2Status {
     unsafe {
-        with_instance::<M>(c, "fmi2SetInteger", legal::SET, |_| {
-            no_variables_of_type("Integer", slice(vr, nvr, "vr[]")?)
+        with_instance::<M>(c, "fmi2SetInteger", legal::SET, |inst| {
+            let vrs = slice(vr, nvr, "vr[]")?;
+            if !inst.has_type(ValueType::Integer) {
+                return no_variables_of_type("Integer", vrs);
+            }
+            let values = slice(value, nvr, "value[]")?;
+            inst.set_integer(vrs, values)
+                .map(|()| S::fmi2OK)
+                .map_err(|e| format!("{e}; nothing was set"))
         })
     }
 }

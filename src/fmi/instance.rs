@@ -60,6 +60,7 @@ fn type_name(t: ValueType) -> &'static str {
     match t {
         ValueType::Real => "Real",
         ValueType::Boolean => "Boolean",
+        ValueType::Integer => "Integer",
     }
 }
 
@@ -169,6 +170,48 @@ impl<M: Fmi2Model> Instance<M> {
         }
         for (&vr, value) in vrs.iter().zip(out.iter_mut()) {
             *value = fmi2Boolean::from(self.model.get_boolean(vr));
+        }
+        Ok(())
+    }
+
+    /// Whether the model has any variable of type `t`.
+    pub fn has_type(&self, t: ValueType) -> bool {
+        self.variables.values().any(|v| v.value_type == t)
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), String> {
+        for &vr in vrs {
+            self.variable(vr, ValueType::Integer)?;
+        }
+        for (&vr, value) in vrs.iter().zip(out.iter_mut()) {
+            *value = self.model.get_integer(vr);
+        }
+        Ok(())
+    }
+
+    /// As [`Self::set_real`]: every value checked against its range (table,
+    /// then model), then all applied, or none.
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), String> {
+        Self::check_unique(vrs)?;
+        let phase = self.state.phase();
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let v = self.variable(vr, ValueType::Integer)?;
+            self.check_settable(v)?;
+            if !v.in_range(f64::from(value)) {
+                return Err(format!(
+                    "{} = {value} is outside its range {}",
+                    v.name,
+                    v.range_text()
+                ));
+            }
+        }
+        for (&vr, &value) in vrs.iter().zip(values) {
+            self.model
+                .validate_integer(vr, value, phase)
+                .map_err(|e| format!("{} = {value} refused: {e}", self.variables[&vr].name))?;
+        }
+        for (&vr, &value) in vrs.iter().zip(values) {
+            self.model.set_integer(vr, value);
         }
         Ok(())
     }

@@ -176,6 +176,19 @@ pub trait Fmi2Model: Sized + Send + 'static {
     fn set_real(&mut self, vr: u32, value: f64);
     fn set_boolean(&mut self, vr: u32, value: bool);
 
+    /// Integer variables (none by default).
+    fn get_integer(&mut self, vr: u32) -> i32 {
+        let _ = vr;
+        0
+    }
+    fn validate_integer(&self, vr: u32, value: i32, phase: Phase) -> Result<(), ModelError> {
+        let _ = (vr, value, phase);
+        Ok(())
+    }
+    fn set_integer(&mut self, vr: u32, value: i32) {
+        let _ = (vr, value);
+    }
+
     /// Called by fmi2ExitInitializationMode: parameters are final, build what
     /// depends on them.
     fn exit_initialization(&mut self, logger: &mut dyn Logger) -> Result<(), ModelError>;

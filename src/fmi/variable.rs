@@ -9,6 +9,8 @@
 pub enum ValueType {
     Real,
     Boolean,
+    /// Values and range integral (stored in the f64 fields).
+    Integer,
 }
 
 /// FMI 2.0 causality.

@@ -148,6 +148,8 @@ pub struct FoldingWing {
     request: AeroelasticRequest,
     /// `aeroelastic.schedule_tolerance`.
     schedule_tolerance: f64,
+    /// `aeroelastic.modes`: 0 no reduction, else the normal modes kept.
+    modes: u32,
     given: Option<Given>,
     /// The out-of-plane motion, when the aeroelastic model runs.
     out_of_plane: Option<OutOfPlane>,
@@ -168,14 +170,18 @@ pub const NO_FLUTTER: f64 = crate::timedomain::flutter_table::NO_FLUTTER;
 const STATE_MAGIC: &[u8; 4] = b"FWMS";
 /// 2: the out-of-plane parameters, the aeroelastic request and the
 /// out-of-plane states; 3: with the count of exact repeats of the cached
-/// step (which decides whether the stored states are modal coordinates).
-const STATE_VERSION: u16 = 3;
+/// step (which decides whether the stored states are modal coordinates);
+/// 4: with `aeroelastic.modes`.
+const STATE_VERSION: u16 = 4;
 
-/// Models built in this process, by the database's hash: an FMU reset per
-/// case of a sweep builds the structure once (immutable data only: the
+/// Models built in this process, by the database's hash and
+/// `aeroelastic.modes`: an FMU reset per case of a sweep builds the
+/// structure (and projects the database) once (immutable data only: the
 /// instances' computations stay their own).
-fn model_cache() -> &'static Mutex<HashMap<u64, Arc<OutOfPlaneModel>>> {
-    static CACHE: OnceLock<Mutex<HashMap<u64, Arc<OutOfPlaneModel>>>> = OnceLock::new();
+type ModelCache = Mutex<HashMap<(u64, u32), Arc<OutOfPlaneModel>>>;
+
+fn model_cache() -> &'static ModelCache {
+    static CACHE: OnceLock<ModelCache> = OnceLock::new();
     CACHE.get_or_init(|| Mutex::new(HashMap::new()))
 }
 
@@ -224,6 +230,7 @@ impl FoldingWing {
             resource_dir: None,
             request: AeroelasticRequest::IfAvailable,
             schedule_tolerance: variables::SCHEDULE_TOLERANCE,
+            modes: 0,
             given: None,
             out_of_plane: None,
             transonic: false,
@@ -367,11 +374,13 @@ impl FoldingWing {
             return 0.0;
         };
         let st = &oop.model.structure;
-        let n = st.len();
         match st.normal_modes(self.deployment.state.q.y, k + 1) {
             Ok(m) => {
                 let x = oop.x();
-                let q = x.rows(0, n);
+                // q = T eta with a modal reduction.
+                let q = oop
+                    .model
+                    .structural(x.rows(0, oop.model.coordinates()).into_owned());
                 let shape: DMatrix<f64> = m.shapes.columns(k, 1).into_owned();
                 (shape.transpose() * st.mass() * q)[(0, 0)]
             }
@@ -393,7 +402,26 @@ impl FoldingWing {
                     "the out-of-plane model given to this instance was built for other structural parameters",
                 ));
             }
-            m.clone()
+            if m.modes() as u32 != self.modes {
+                if m.modes() != 0 {
+                    return Err(ModelError::new(format!(
+                        "the out-of-plane model given to this instance is reduced to {} modes, aeroelastic.modes = {}",
+                        m.modes(),
+                        self.modes
+                    )));
+                }
+                // A full model given: reduce it as asked.
+                Arc::new(
+                    OutOfPlaneModel::reduced(
+                        m.structure.clone(),
+                        m.database.clone(),
+                        self.modes as usize,
+                    )
+                    .map_err(ModelError::new)?,
+                )
+            } else {
+                m.clone()
+            }
         } else {
             let file = self
                 .resource_dir
@@ -422,16 +450,19 @@ impl FoldingWing {
                 logger.log(LogCategory::All, m)
             })
             .map_err(|e| ModelError::new(e.to_string()))?;
-            let cached = model_cache().lock().unwrap().get(&db.hash).cloned();
+            let key = (db.hash, self.modes);
+            let cached = model_cache().lock().unwrap().get(&key).cloned();
             match cached {
                 Some(m) => m,
                 None => {
                     let o = DatabaseOptions::for_params(&self.params);
                     let st = WingStructure::new(&self.params, &o.wing)
                         .map_err(|e| ModelError::new(e.to_string()))?;
-                    let m =
-                        Arc::new(OutOfPlaneModel::new(st, db.clone()).map_err(ModelError::new)?);
-                    model_cache().lock().unwrap().insert(db.hash, m.clone());
+                    let m = Arc::new(
+                        OutOfPlaneModel::reduced(st, db.clone(), self.modes as usize)
+                            .map_err(ModelError::new)?,
+                    );
+                    model_cache().lock().unwrap().insert(key, m.clone());
                     m
                 }
             }
@@ -439,8 +470,13 @@ impl FoldingWing {
         logger.log(
             LogCategory::All,
             &format!(
-                "out-of-plane aeroelastic model: {} coordinates, {} states",
+                "out-of-plane aeroelastic model: {} {}, {} states",
                 model.coordinates(),
+                if model.modes() > 0 {
+                    "normal modes of the deployed wing (aeroelastic.modes)"
+                } else {
+                    "coordinates"
+                },
                 model.states()
             ),
         );
@@ -778,6 +814,22 @@ impl Fmi2Model for FoldingWing {
         }
     }
 
+    fn get_integer(&mut self, r: u32) -> i32 {
+        match r {
+            vr::AEROELASTIC_MODES => self.modes as i32,
+            _ => 0,
+        }
+    }
+
+    fn set_integer(&mut self, r: u32, value: i32) {
+        self.cached = None;
+        if r == vr::AEROELASTIC_MODES {
+            // (The table's range, 0 to MAX_MODES, is checked before.)
+            self.modes = value.max(0) as u32;
+            self.drop_early_model();
+        }
+    }
+
     fn exit_initialization(&mut self, logger: &mut dyn Logger) -> Result<(), ModelError> {
         FoldingWing::check_parameters(&self.params)?;
         self.deployment = Deployment::new(self.params.clone(), self.start_time);
@@ -900,6 +952,7 @@ impl Fmi2Model for FoldingWing {
         });
         out.push(self.transonic as u8);
         out.extend_from_slice(&self.schedule_tolerance.to_le_bytes());
+        out.extend_from_slice(&self.modes.to_le_bytes());
         // (A model built early for the outputs is no state: at rest, and
         // built again from the parameters when they are read.)
         match self.out_of_plane.as_ref().filter(|_| !self.early) {
@@ -997,6 +1050,10 @@ impl Fmi2Model for FoldingWing {
         if !(0.0..=0.1).contains(&restored.schedule_tolerance) {
             return Err(bad("values out of range"));
         }
+        restored.modes = u32::from_le_bytes(r.take::<4>().ok_or_else(|| bad("truncated"))?);
+        if restored.modes > variables::MAX_MODES as u32 {
+            return Err(bad("values out of range"));
+        }
         restored.resource_dir = self.resource_dir.clone();
         restored.given = self.given.clone();
         restored.out_of_plane = match r.take::<1>().ok_or_else(|| bad("truncated"))? {
@@ -1008,6 +1065,13 @@ impl Fmi2Model for FoldingWing {
                         "it holds out-of-plane states but this instance runs without the aeroelastic model",
                     ));
                 };
+                if mine.model.modes() as u32 != restored.modes {
+                    return Err(bad(&format!(
+                        "its out-of-plane states are those of aeroelastic.modes = {}, this instance runs with aeroelastic.modes = {}",
+                        restored.modes,
+                        mine.model.modes()
+                    )));
+                }
                 if count as usize != mine.stored_state().len()
                     || shaping(&mine.model.structure.params) != shaping(&restored.params)
                 {

@@ -74,6 +74,7 @@ pub mod vr {
     pub const DAMPING: u32 = 127;
     pub const AEROELASTIC_ENABLED: u32 = 128;
     pub const SCHEDULE_TOLERANCE: u32 = 129;
+    pub const AEROELASTIC_MODES: u32 = 130;
 
     pub const THETA1: u32 = 200;
     pub const THETA2: u32 = 201;
@@ -131,6 +132,10 @@ const STOWED_SPRING_ENERGY: f64 = {
 /// is both faster and some 1000 times more accurate than 0.01 was with the
 /// matrices frozen (V and rho changing every step: 2e-5 against 2.6e-2).
 pub const SCHEDULE_TOLERANCE: f64 = 0.03;
+
+/// Largest `aeroelastic.modes`: the structure's coordinates (31 with the
+/// default structural options).
+pub const MAX_MODES: i32 = 31;
 
 /// The inputs that change the loads at once (direct feedthrough).
 const LOAD_INPUTS: &[&str] = &[
@@ -243,6 +248,29 @@ const fn load_output(
     v
 }
 
+const fn integer_parameter(
+    name: &'static str,
+    value_reference: u32,
+    start: i32,
+    min: i32,
+    max: i32,
+    description: &'static str,
+) -> Variable {
+    let mut v = Variable::real(
+        name,
+        value_reference,
+        Causality::Parameter,
+        Variability::Fixed,
+        start as f64,
+        "",
+        min as f64,
+        max as f64,
+        description,
+    );
+    v.value_type = ValueType::Integer;
+    v
+}
+
 /// The table. Start values of parameters are those of
 /// [`Params::paper_table1`].
 pub fn variables() -> &'static [Variable] {
@@ -254,7 +282,7 @@ pub fn default_params() -> Params {
     Params::paper_table1()
 }
 
-static VARIABLES: [Variable; 85] = {
+static VARIABLES: [Variable; 86] = {
     use Causality::*;
     use Variability::*;
     const D: Params = PAPER_TABLE1;
@@ -342,6 +370,8 @@ static VARIABLES: [Variable; 85] = {
             "out-of-plane aeroelastic model (needs resources/aero.db): left at its start value it runs when the FMU has its database and is off, with a warning, when not; set to true it is required (a missing database is an error); false switches it off"),
         parameter("aeroelastic.schedule_tolerance", vr::SCHEDULE_TOLERANCE, SCHEDULE_TOLERANCE, "1", 0.0, 0.1,
             "the out-of-plane matrices (exact exponential of the step) are recomputed once theta1 or phi (rad) or, relatively, V, rho or the Mach number have moved by more than this from where they were computed; within it the step is corrected to the current schedule by exponential time differencing (ETD2RK, second order in the step); 0 recomputes at every change (exact schedule, one exponential of 279 x 279 per step while the wing opens or the flight conditions change)"),
+        integer_parameter("aeroelastic.modes", vr::AEROELASTIC_MODES, 0, 0, MAX_MODES,
+            "modal reduction of the out-of-plane model: 0 (the default) integrates all 31 structural coordinates (248 states); m = 1 to 31 projects them onto the m lowest normal modes of the deployed wing (one fixed basis q = T eta: states 2 m + 6 m, a Ritz projection valid at every configuration and most accurate near the deployed one), so that the exponentials and steps shrink with (8 m)^2 to ^3; m = 10 (80 states) keeps the deployed flutter speed within 1 % and runs several times faster with V and rho changing (docs/timedomain.md)"),
         // ---- outputs -------------------------------------------------------
         output("theta1", vr::THETA1, 0.0, "rad", "inner wing angle about the root pin, from +x toward +y"),
         output("theta2", vr::THETA2, 0.0, "rad", "theta1 - phi (the paper's absolute outer angle, up to the sense of phi)"),

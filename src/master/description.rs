@@ -60,6 +60,7 @@ impl Description {
                 variable_type: match v.value_type {
                     ValueType::Real => VariableType::Real,
                     ValueType::Boolean => VariableType::Boolean,
+                    ValueType::Integer => VariableType::Integer,
                 },
                 causality: match v.causality {
                     Causality::Parameter => "parameter",

@@ -725,6 +725,23 @@ impl<'a> Instance<'a> {
         })
     }
 
+    pub fn set_integer(&self, vrs: &[u32], values: &[i32]) -> Result<Status, Error> {
+        same_length(vrs.len(), values.len())?;
+        // SAFETY: both arrays hold vrs.len() values.
+        self.call("fmi2SetInteger", || unsafe {
+            (self.fmu.api.set_integer)(self.component, vrs.as_ptr(), vrs.len(), values.as_ptr())
+        })
+    }
+
+    pub fn get_integer(&self, vrs: &[u32]) -> Result<Vec<i32>, Error> {
+        let mut raw = vec![0; vrs.len()];
+        // SAFETY: both arrays hold vrs.len() values.
+        self.call("fmi2GetInteger", || unsafe {
+            (self.fmu.api.get_integer)(self.component, vrs.as_ptr(), vrs.len(), raw.as_mut_ptr())
+        })?;
+        Ok(raw)
+    }
+
     /// fmi2GetReal into `values` (no allocation).
     pub fn get_real_into(&self, vrs: &[u32], values: &mut [f64]) -> Result<Status, Error> {
         same_length(vrs.len(), values.len())?;
@@ -756,8 +773,11 @@ impl<'a> Instance<'a> {
         match v.variable_type {
             VariableType::Real => self.set_real(&[v.value_reference], &[value]),
             VariableType::Boolean => self.set_boolean(&[v.value_reference], &[value != 0.0]),
+            VariableType::Integer if value.fract() == 0.0 && value.abs() < 2.1e9 => {
+                self.set_integer(&[v.value_reference], &[value as i32])
+            }
             t => Err(Error::Usage(format!(
-                "{name} is of type {t:?}; set handles Real and Boolean"
+                "{name} is of type {t:?} (value {value}); set handles Real, Boolean and Integer"
             ))),
         }
     }
@@ -771,8 +791,9 @@ impl<'a> Instance<'a> {
             VariableType::Boolean => Ok(f64::from(u8::from(
                 self.get_boolean(&[v.value_reference])?[0],
             ))),
+            VariableType::Integer => Ok(f64::from(self.get_integer(&[v.value_reference])?[0])),
             t => Err(Error::Usage(format!(
-                "{name} is of type {t:?}; get handles Real and Boolean"
+                "{name} is of type {t:?}; get handles Real, Boolean and Integer"
             ))),
         }
     }

@@ -1075,6 +1075,97 @@ impl Database {
         }
     }
 
+    /// Whether the lag states are Roger's: N_L = L n roots in L blocks of n
+    /// equal values (the lags), with E the stacked identity.
+    fn is_roger_layout(&self) -> bool {
+        let (n, l) = (self.n, self.lags.len());
+        l > 0
+            && self.roots.len() == l * n
+            && self.e.shape() == (l * n, n)
+            && (0..l).all(|k| {
+                (0..n).all(|i| {
+                    self.roots[k * n + i] == -self.lags[k]
+                        && (0..n).all(|j| self.e[(k * n + i, j)] == if i == j { 1.0 } else { 0.0 })
+                })
+            })
+    }
+
+    /// The database in the coordinates eta of q = T eta (`t`: n x m, the
+    /// columns a Ritz basis, normal modes say), every grid point projected
+    /// once: Q_hh -> T^T Q T (A0, A1, A2 and D's blocks), the output rows
+    /// -> rows T, the incidence forces -> T^T f_alpha. Roger's layout is
+    /// rebuilt with L blocks of m lag states (D_l -> T^T D_l T, E the
+    /// stacked identity of m: L m lag states instead of L n); any other
+    /// form keeps its lag states (D -> T^T D, E -> E T, output D as it
+    /// is). Interpolation commutes with the projection (both linear), so
+    /// the projected database's Q at any (theta1, phi, Mach) is T^T Q T of
+    /// the original's. The grid, the k table, the flutter table and the
+    /// hash (of the shaping parameters, which T does not change) are kept.
+    pub fn project(&self, t: &DMatrix<f64>) -> Database {
+        assert_eq!(t.nrows(), self.n, "the basis must have n rows");
+        let (n, m) = (self.n, t.ncols());
+        let tt = t.transpose();
+        let roger = self.is_roger_layout();
+        let lags = self.lags.len();
+        let (roots, e) = if roger {
+            let mut e = DMatrix::zeros(lags * m, m);
+            let mut roots = Vec::with_capacity(lags * m);
+            for (k, beta) in self.lags.iter().enumerate() {
+                for i in 0..m {
+                    e[(k * m + i, i)] = 1.0;
+                    roots.push(-beta);
+                }
+            }
+            (roots, e)
+        } else {
+            (self.roots.clone(), &self.e * t)
+        };
+        let points = self
+            .points
+            .iter()
+            .map(|p| {
+                let (d, out_d) = if roger {
+                    let mut d = DMatrix::zeros(m, lags * m);
+                    let mut out_d = DMatrix::zeros(p.out_d.nrows(), lags * m);
+                    for k in 0..lags {
+                        d.columns_mut(k * m, m)
+                            .copy_from(&(&tt * p.d.columns(k * n, n) * t));
+                        out_d
+                            .columns_mut(k * m, m)
+                            .copy_from(&(p.out_d.columns(k * n, n) * t));
+                    }
+                    (d, out_d)
+                } else {
+                    (&tt * &p.d, p.out_d.clone())
+                };
+                GridPoint {
+                    a: std::array::from_fn(|c| &tt * &p.a[c] * t),
+                    d,
+                    out_a: std::array::from_fn(|c| &p.out_a[c] * t),
+                    out_d,
+                    incidence: &tt * &p.incidence,
+                    out_incidence: p.out_incidence.clone(),
+                    fit_error: p.fit_error,
+                    output_fit_error: p.output_fit_error,
+                }
+            })
+            .collect();
+        Database {
+            hash: self.hash,
+            n: m,
+            semichord: self.semichord,
+            theta1: self.theta1.clone(),
+            phi: self.phi.clone(),
+            mach: self.mach.clone(),
+            k: self.k.clone(),
+            lags: if roger { self.lags.clone() } else { Vec::new() },
+            roots,
+            e,
+            points,
+            flutter: self.flutter.clone(),
+        }
+    }
+
     /// The worst fit error of Q_hh over the grid.
     pub fn worst_fit_error(&self) -> f64 {
         self.points.iter().map(|p| p.fit_error).fold(0.0, f64::max)

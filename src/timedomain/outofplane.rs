@@ -121,6 +121,13 @@ pub struct OutOfPlaneModel {
     /// Row of w at the outer tip's trailing corner (s = l2, c = +c2/2: the
     /// corner downstream once deployed).
     tip: DVector<f64>,
+    /// The modal reduction q = T eta (n x m, `aeroelastic.modes`), None
+    /// for the structure's own coordinates; `database`, the mass rows and
+    /// the tip row are then in eta.
+    basis: Option<DMatrix<f64>>,
+    /// The rows of alpha1 = q_0 and beta1 = q_1 (the root coordinates) in
+    /// the model's coordinates (with `basis`).
+    root_rows: Option<[DVector<f64>; 2]>,
 }
 
 impl OutOfPlaneModel {
@@ -145,12 +152,108 @@ impl OutOfPlaneModel {
             inner,
             outer,
             tip,
+            basis: None,
+            root_rows: None,
         })
     }
 
-    /// Number of structural coordinates n.
+    /// The model reduced to the `modes` lowest mass-normalized normal modes
+    /// of K at the deployed configuration (phi = lock.phi; the structure
+    /// does not depend on theta1): q = T eta with one fixed basis T, so
+    /// that the states stay continuous while the wing opens. Every matrix
+    /// in q is projected (M, C(phi), K(phi) as T^T X T, the database's
+    /// grid points once here ([`Database::project`]), the mass, tip and
+    /// point rows as rows T, the forces as T^T g), and the outputs read q =
+    /// T eta. A Ritz projection: valid at every configuration, exact for
+    /// the retained modes at the deployed one and less accurate the
+    /// further the fold angle is from it. `modes` = 0 is [`Self::new`]
+    /// (no reduction); it may not exceed the structure's coordinates.
+    pub fn reduced(
+        structure: WingStructure,
+        database: Arc<Database>,
+        modes: usize,
+    ) -> Result<Self, String> {
+        if modes == 0 {
+            return Self::new(structure, database);
+        }
+        let n = structure.len();
+        if modes > n {
+            return Err(format!(
+                "aeroelastic.modes = {modes}: the structure has {n} coordinates (allowed 0, no reduction, or 1 to {n})"
+            ));
+        }
+        let full = Self::new(structure, database)?;
+        let t = full
+            .structure
+            .normal_modes(full.structure.params.lock_phi, modes)
+            .map_err(|e| e.to_string())?
+            .shapes;
+        if t.ncols() != modes {
+            return Err(format!(
+                "aeroelastic.modes = {modes}: only {} normal modes found",
+                t.ncols()
+            ));
+        }
+        let tt = t.transpose();
+        let rows = |r: &MassRows| MassRows {
+            m0: &tt * &r.m0,
+            ms: &tt * &r.ms,
+            mc: &tt * &r.mc,
+        };
+        Ok(OutOfPlaneModel {
+            database: Arc::new(full.database.project(&t)),
+            inner: rows(&full.inner),
+            outer: rows(&full.outer),
+            tip: &tt * &full.tip,
+            root_rows: Some([t.row(0).transpose(), t.row(1).transpose()]),
+            basis: Some(t),
+            structure: full.structure,
+        })
+    }
+
+    /// The modes of the reduction (0: none, the structure's coordinates).
+    pub fn modes(&self) -> usize {
+        self.basis.as_ref().map_or(0, |t| t.ncols())
+    }
+
+    /// The reduction's basis T (q = T eta), None without a reduction.
+    pub fn basis(&self) -> Option<&DMatrix<f64>> {
+        self.basis.as_ref()
+    }
+
+    /// The structure's coordinates q (n) of the model's coordinates `c`
+    /// (m with a reduction, else n): q = T eta.
+    pub fn structural(&self, c: DVector<f64>) -> DVector<f64> {
+        match &self.basis {
+            Some(t) => t * c,
+            None => c,
+        }
+    }
+
+    /// Rows of w, dw/ds, dw/dc at the local point (s, c) of `plate` over
+    /// the model's coordinates.
+    pub fn local_rows(&self, plate: PlateId, s: f64, c: f64) -> crate::structure::plate::PointRows {
+        let r = self.structure.local_rows(plate, s, c);
+        match &self.basis {
+            Some(t) => {
+                let tt = t.transpose();
+                crate::structure::plate::PointRows {
+                    w: &tt * r.w,
+                    w_s: &tt * r.w_s,
+                    w_c: &tt * r.w_c,
+                }
+            }
+            None => r,
+        }
+    }
+
+    /// Number of the model's structural coordinates: n, or the modes m of
+    /// the reduction.
     pub fn coordinates(&self) -> usize {
-        self.structure.len()
+        match &self.basis {
+            Some(t) => t.ncols(),
+            None => self.structure.len(),
+        }
     }
 
     /// Number of states 2 n + N_L.
@@ -166,31 +269,43 @@ impl OutOfPlaneModel {
     /// The state-space model at the schedule (the same assembly as
     /// [`assemble_rational`] with the structure's M, C(phi), K(phi)).
     pub fn state_space(&self, s: &Schedule) -> Result<(StateSpace, RationalAero), String> {
-        let m = self
-            .structure
-            .matrices(s.theta1, s.phi)
-            .map_err(|e| e.to_string())?;
-        let st = Structure {
-            mass: m.mass,
-            damping: m.damping,
-            stiffness: m.stiffness,
-        };
+        let st = self.structure_at(s.theta1, s.phi)?;
         let aero = self.aero(s);
         let ss = assemble_rational(&st, &aero, self.database.semichord, s.speed, s.density);
         Ok((ss, aero))
     }
 
-    /// The structure's M, C(phi), K(phi) at the configuration.
-    fn structure_at(&self, theta1: f64, phi: f64) -> Result<Structure, String> {
+    /// The structure's M, C(phi), K(phi) at the configuration, in the
+    /// model's coordinates (T^T X T with a reduction).
+    pub fn structure_at(&self, theta1: f64, phi: f64) -> Result<Structure, String> {
         let m = self
             .structure
             .matrices(theta1, phi)
             .map_err(|e| e.to_string())?;
-        Ok(Structure {
-            mass: m.mass,
-            damping: m.damping,
-            stiffness: m.stiffness,
+        Ok(match &self.basis {
+            Some(t) => {
+                let tt = t.transpose();
+                Structure {
+                    mass: &tt * m.mass * t,
+                    damping: &tt * m.damping * t,
+                    stiffness: &tt * m.stiffness * t,
+                }
+            }
+            None => Structure {
+                mass: m.mass,
+                damping: m.damping,
+                stiffness: m.stiffness,
+            },
         })
+    }
+
+    /// alpha1 and beta1 (the root coordinates q_0, q_1) of the model's
+    /// coordinates `q`.
+    fn root_angles(&self, q: &nalgebra::DVectorView<f64>) -> (f64, f64) {
+        match &self.root_rows {
+            Some([a, b]) => (a.dot(q), b.dot(q)),
+            None => (q[0], q[1]),
+        }
     }
 
     /// The rows of q'' and the lag rates at the schedule ([`Accel`]), with
@@ -274,18 +389,19 @@ impl OutOfPlaneModel {
         let [m0, mx, my] = &at.moments;
         let p = &self.structure.params;
         let mut y = [0.0; OUTPUTS];
-        y[0] = x[0];
-        y[1] = x[n];
-        y[2] = x[1];
+        let (alpha1, beta1) = self.root_angles(&q);
+        y[0] = alpha1;
+        y[1] = self.root_angles(&qdot).0;
+        y[2] = beta1;
         y[3] = self.tip.dot(&q);
         y[4] = air[0];
         y[5] = air[0] - m0.dot(qa);
         y[6] = air[1] - my.dot(qa);
         y[7] = air[2] + mx.dot(qa);
-        y[8] = p.torsion_k * x[0];
+        y[8] = p.torsion_k * alpha1;
         y[9] = p.flap_k
             * (1.0 + 6.0 * p.flap_eta * self.structure.options.flap_deflection.powi(2))
-            * x[1];
+            * beta1;
         y
     }
 
@@ -1186,7 +1302,7 @@ impl OutOfPlane {
         impulse: f64,
     ) -> Result<(), String> {
         let (ss, _) = self.model.state_space(sch)?;
-        let row = self.model.structure.local_rows(plate, s, c).w;
+        let row = self.model.local_rows(plate, s, c).w;
         let dx = &ss.b * (row * impulse);
         match self.step.as_deref().map(|st| &st.map) {
             Some(Map::Modal { basis, .. }) => {
@@ -1219,7 +1335,7 @@ impl OutOfPlane {
         let g = self.forces(sch, f);
         let x = self.x();
         let rate = &ss.a * &x + &ss.b * g;
-        let r = self.model.structure.local_rows(plate, s, c);
+        let r = self.model.local_rows(plate, s, c);
         let q = x.rows(0, n);
         Ok([
             r.w.dot(&q),
@@ -1452,9 +1568,18 @@ impl OutOfPlaneModel {
         let mut c = DMatrix::zeros(k, ns);
         let mut d = DMatrix::zeros(k, n);
         let mut e = DVector::zeros(k);
-        c[(0, 0)] = 1.0;
-        c[(1, n)] = 1.0;
-        c[(2, 1)] = 1.0;
+        match &self.root_rows {
+            Some([a, b]) => {
+                c.view_mut((0, 0), (1, n)).copy_from(&a.transpose());
+                c.view_mut((1, n), (1, n)).copy_from(&a.transpose());
+                c.view_mut((2, 0), (1, n)).copy_from(&b.transpose());
+            }
+            None => {
+                c[(0, 0)] = 1.0;
+                c[(1, n)] = 1.0;
+                c[(2, 1)] = 1.0;
+            }
+        }
         c.view_mut((3, 0), (1, n)).copy_from(&self.tip.transpose());
         // Lift.
         c.row_mut(4).copy_from(&air_c.row(0));
@@ -1467,9 +1592,17 @@ impl OutOfPlaneModel {
             d.row_mut(r).copy_from(&(air_d.row(a) + (&wt * &br) * sign));
             e[r] = air_e[a];
         }
-        c[(8, 0)] = p.torsion_k;
-        c[(9, 1)] =
-            p.flap_k * (1.0 + 6.0 * p.flap_eta * self.structure.options.flap_deflection.powi(2));
+        let flap = p.flap_k * (1.0 + 6.0 * p.flap_eta * self.structure.options.flap_deflection.powi(2));
+        match &self.root_rows {
+            Some([a, b]) => {
+                c.view_mut((8, 0), (1, n)).copy_from(&(a.transpose() * p.torsion_k));
+                c.view_mut((9, 0), (1, n)).copy_from(&(b.transpose() * flap));
+            }
+            None => {
+                c[(8, 0)] = p.torsion_k;
+                c[(9, 1)] = flap;
+            }
+        }
         Ok(OutputMaps {
             schedule: *s,
             c,

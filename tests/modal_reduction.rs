@@ -1,0 +1,278 @@
+//! The optional modal reduction of the out-of-plane model
+//! (`aeroelastic.modes`, [`OutOfPlaneModel::reduced`]): q = T eta on the
+//! lowest normal modes of the deployed wing.
+//!
+//! - Independent of the time domain: the reduced state space's flutter
+//!   speed at the deployed configuration approaches p-k on the doublet
+//!   lattice's own table (frequency domain, its own normal modes and GAFs,
+//!   no rational fit) as m grows, on the coarse model of
+//!   `tests/fmu_timedomain.rs` (19 coordinates).
+//! - With every mode (T square) the reduction is a similarity transform:
+//!   the eigenvalues and the FMU's outputs equal the unreduced model's to
+//!   rounding.
+//! - A state saved with one m is refused by an instance with another.
+
+mod common;
+
+use foldingwing::aero::MeshOptions;
+use foldingwing::fmi::{Fmi2Model, InstantiateContext, VecLogger};
+use foldingwing::flutter::wing::{analyse, WingFlutterOptions};
+use foldingwing::flutter::MachRule;
+use foldingwing::fmu_model::variables::vr;
+use foldingwing::fmu_model::FoldingWing;
+use foldingwing::model::params::Params;
+use foldingwing::structure::{WingOptions, WingStructure};
+use foldingwing::timedomain::database::{Database, DatabaseOptions};
+use foldingwing::timedomain::outofplane::{OutOfPlaneModel, Schedule};
+use num_complex::Complex64;
+use std::f64::consts::PI;
+use std::sync::{Arc, OnceLock};
+
+const RHO: f64 = 1.224;
+
+fn wing_options() -> WingOptions {
+    WingOptions {
+        component_modes: 6,
+        ..WingOptions::default()
+    }
+}
+
+fn mesh() -> MeshOptions {
+    MeshOptions {
+        strips: 6,
+        chordwise: 3,
+        ..MeshOptions::default()
+    }
+}
+
+/// The coarse database of `tests/fmu_timedomain.rs` (one grid point, the
+/// open wing at Mach 0).
+fn database() -> Arc<Database> {
+    static DB: OnceLock<Arc<Database>> = OnceLock::new();
+    DB.get_or_init(|| {
+        let p = Params::default();
+        let o = DatabaseOptions {
+            theta1: vec![p.lock_theta1],
+            phi: vec![PI],
+            mach: vec![0.0],
+            mesh: mesh(),
+            wing: wing_options(),
+            ..DatabaseOptions::for_params(&p)
+        };
+        Arc::new(Database::build(&p, &o, &mut |_| {}).unwrap())
+    })
+    .clone()
+}
+
+fn model(modes: usize) -> Arc<OutOfPlaneModel> {
+    let st = WingStructure::new(&Params::default(), &wing_options()).unwrap();
+    Arc::new(OutOfPlaneModel::reduced(st, database(), modes).unwrap())
+}
+
+/// The eigenvalues of the state space at `s`, balanced first (the rows of
+/// q'' and of q differ by the structure's omega^2, up to 1e11 1/s^2: the
+/// unbalanced QR rounds by eps times that, differently in each basis).
+fn eigenvalues(m: &OutOfPlaneModel, s: &Schedule) -> Vec<Complex64> {
+    let ss = m.state_space(s).unwrap().0;
+    let mut a = ss.a.clone();
+    nalgebra::linalg::balancing::balance_parlett_reinsch(&mut a);
+    let n = a.nrows();
+    match nalgebra::linalg::Schur::try_new(a, f64::EPSILON, 1000 * n) {
+        Some(schur) => schur.complex_eigenvalues().iter().copied().collect(),
+        // (Where the balanced form does not converge: unbalanced.)
+        None => ss.eigenvalues(),
+    }
+}
+
+/// The oscillatory eigenvalue with the largest real part.
+fn critical(m: &OutOfPlaneModel, s: &Schedule) -> Complex64 {
+    eigenvalues(m, s)
+        .into_iter()
+        .filter(|z| z.im > 1.0)
+        .max_by(|a, b| a.re.total_cmp(&b.re))
+        .unwrap()
+}
+
+/// The state-space flutter speed of `m` at the deployed configuration
+/// (Mach 0: the coarse database's only point), density `rho`: the lowest
+/// speed where an oscillatory root crosses sigma = 0 (a scan by 25 m/s,
+/// then bisection), as `tests/fmu_timedomain.rs` finds it.
+fn state_space_flutter(m: &OutOfPlaneModel, rho: f64) -> f64 {
+    let p = &m.structure.params;
+    let sch = |v: f64| Schedule {
+        theta1: p.lock_theta1,
+        phi: p.lock_phi,
+        speed: v,
+        density: rho,
+        sound_speed: 340.29,
+    };
+    let growth = |v: f64| critical(m, &sch(v)).re;
+    let (mut lo, mut hi) = (100.0, 100.0);
+    while growth(hi) < 0.0 {
+        lo = hi;
+        hi += 25.0;
+        assert!(hi < 3000.0, "no flutter below 3000 m/s");
+    }
+    while hi - lo > 1e-7 * hi {
+        let mid = 0.5 * (lo + hi);
+        if growth(mid) > 0.0 {
+            hi = mid
+        } else {
+            lo = mid
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+#[test]
+fn the_reduced_flutter_speed_approaches_pk_as_modes_are_added() {
+    let p = Params::default();
+    let wing = WingStructure::new(&p, &wing_options()).unwrap();
+    // p-k on the doublet lattice's table (the frequency domain, no fit),
+    // with 12 normal modes.
+    let speeds: Vec<f64> = (0..100).map(|i| 200.0 + i as f64 * 10.0).collect();
+    let pk = analyse(
+        &wing,
+        p.lock_theta1,
+        PI,
+        RHO,
+        &speeds,
+        MachRule::Fixed(0.0),
+        &WingFlutterOptions {
+            mesh: mesh(),
+            modes: 12,
+            ..Default::default()
+        },
+    )
+    .unwrap()
+    .pk
+    .flutter()
+    .expect("p-k flutters below 1200 m/s")
+    .speed;
+    let full = state_space_flutter(&model(0), RHO);
+    println!(
+        "p-k (12 modes) {pk:.2} m/s; state space, all {} coordinates: {full:.2} m/s ({:+.3} % against p-k)",
+        wing.len(),
+        100.0 * (full / pk - 1.0)
+    );
+    let mut last = f64::NAN;
+    for m in [4, 6, 10, 15, 19] {
+        let mdl = model(m);
+        let v = state_space_flutter(&mdl, RHO);
+        println!(
+            "m = {m:2} ({:3} states): {v:.2} m/s, {:+.3} % against the full state space, {:+.3} % against p-k",
+            mdl.states(),
+            100.0 * (v / full - 1.0),
+            100.0 * (v / pk - 1.0)
+        );
+        if m >= 10 {
+            assert!((v / pk - 1.0).abs() < 0.01, "m = {m}: {v} vs p-k {pk}");
+            assert!((v / full - 1.0).abs() < 0.01, "m = {m}: {v} vs {full}");
+        }
+        last = v;
+    }
+    // All modes: a similarity transform of the full model.
+    assert!((last / full - 1.0).abs() < 1e-5, "{last} vs {full}");
+}
+
+#[test]
+fn with_every_mode_the_reduction_is_a_similarity_transform() {
+    let n = WingStructure::new(&Params::default(), &wing_options())
+        .unwrap()
+        .len();
+    let (full, all) = (model(0), model(n));
+    assert_eq!(full.states(), all.states());
+    let p = Params::default();
+    let s = Schedule {
+        theta1: p.lock_theta1,
+        phi: 0.75 * PI,
+        speed: 300.0,
+        density: RHO,
+        sound_speed: 340.29,
+    };
+    // The oscillatory roots (the structure's modes in air; the lag roots
+    // come in clusters of nearly repeated values, which rounding splits
+    // by the square root of its size).
+    let eig = |m: &OutOfPlaneModel| {
+        let mut e = eigenvalues(m, &s);
+        e.retain(|z| z.im > 1.0);
+        e
+    };
+    let (a, b) = (eig(&full), eig(&all));
+    assert_eq!(a.len(), b.len());
+    let top = a.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    // Each eigenvalue against the nearest of the other set (the lag roots
+    // come in clusters that no ordering pairs up).
+    let worst = a
+        .iter()
+        .map(|x| b.iter().map(|y| (x - y).norm()).fold(f64::INFINITY, f64::min))
+        .fold(0.0, f64::max);
+    println!("eigenvalues, all modes against none: {worst:.2e} of the largest {top:.3e}");
+    assert!(worst < 1e-8 * top, "{worst}");
+    // The FMU's outputs through a deployment in air, an incidence and a
+    // pulse.
+    let run = |modes: i32| {
+        let mut m = FoldingWing::instantiate(&InstantiateContext::default())
+            .unwrap()
+            .with_model(full.clone());
+        m.setup_experiment(0.0, None);
+        m.set_integer(vr::AEROELASTIC_MODES, modes);
+        m.set_real(vr::V, 200.0);
+        m.set_real(vr::ALPHA, 0.02);
+        m.exit_initialization(&mut VecLogger::default()).unwrap();
+        let mut out = Vec::new();
+        let mut t = 0.0;
+        for i in 0..300 {
+            m.set_real(vr::BODY_ACCEL_Z, if i == 250 { 981.0 } else { 0.0 });
+            m.do_step(t, 1e-3, &mut VecLogger::default()).unwrap();
+            t += 1e-3;
+            out.push(
+                [
+                    vr::TIP_DEFLECTION,
+                    vr::AERO_LIFT,
+                    vr::ROOT_FORCE_Z,
+                    vr::ROOT_MOMENT_X,
+                    vr::ALPHA1,
+                    vr::BETA1,
+                    vr::MODE1,
+                ]
+                .map(|r| m.get_real(r)),
+            );
+        }
+        out
+    };
+    let (a, b) = (run(0), run(n as i32));
+    for k in 0..7 {
+        let top = a.iter().map(|r| r[k].abs()).fold(0.0, f64::max);
+        let diff = a
+            .iter()
+            .zip(&b)
+            .map(|(x, y)| (x[k] - y[k]).abs())
+            .fold(0.0, f64::max);
+        println!("output {k}: all modes against none {diff:.2e} of {top:.3e}");
+        assert!(top > 0.0 && diff <= 1e-7 * top, "output {k}: {diff} of {top}");
+    }
+}
+
+#[test]
+fn a_state_of_one_reduction_is_refused_by_another() {
+    let make = |modes: i32| {
+        let mut m = FoldingWing::instantiate(&InstantiateContext::default())
+            .unwrap()
+            .with_model(model(0));
+        m.setup_experiment(0.0, None);
+        m.set_integer(vr::AEROELASTIC_MODES, modes);
+        m.exit_initialization(&mut VecLogger::default()).unwrap();
+        m.do_step(0.0, 1e-3, &mut VecLogger::default()).unwrap();
+        m
+    };
+    let (mut a, b) = (make(0), make(6));
+    assert_eq!(b.out_of_plane().unwrap().model.modes(), 6);
+    assert_eq!(b.out_of_plane().unwrap().model.states(), 48);
+    let err = a.deserialize(&b.serialize()).unwrap_err().to_string();
+    println!("{err}");
+    assert!(err.contains("aeroelastic.modes = 6"), "{err}");
+    // The same m restores.
+    let mut c = make(6);
+    c.deserialize(&b.serialize()).unwrap();
+}
