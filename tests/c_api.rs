@@ -398,6 +398,7 @@ fn reset_returns_every_variable_to_its_start_value() {
             ValueType::Boolean => {
                 f64::from(u8::from(fmu.get_boolean(&[v.value_reference]).unwrap()[0]))
             }
+            ValueType::Integer => f64::from(fmu.get_integer(&[v.value_reference]).unwrap()[0]),
         };
         assert_eq!(value.to_bits(), v.start.to_bits(), "{}", v.name);
     }

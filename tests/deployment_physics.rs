@@ -419,6 +419,7 @@ fn outputs(m: &mut FoldingWing) -> Vec<f64> {
         .map(|v| match v.value_type {
             ValueType::Real => m.get_real(v.value_reference),
             ValueType::Boolean => m.get_boolean(v.value_reference) as u8 as f64,
+            ValueType::Integer => f64::from(m.get_integer(v.value_reference)),
         })
         .collect()
 }

@@ -67,6 +67,7 @@ fn value(m: &mut FoldingWing, r: u32, t: ValueType) -> f64 {
     match t {
         ValueType::Real => m.get_real(r),
         ValueType::Boolean => m.get_boolean(r) as u8 as f64,
+        ValueType::Integer => f64::from(m.get_integer(r)),
     }
 }
 

@@ -1268,6 +1268,7 @@ fn reset_returns_every_variable_to_its_start_value() {
         let value = match v.value_type {
             ValueType::Real => fmu.get_real(&[v.value_reference]).unwrap()[0],
             ValueType::Boolean => f64::from(fmu.get_boolean(&[v.value_reference]).unwrap()[0]),
+            ValueType::Integer => unreachable!("the toy has no Integer variables"),
         };
         assert_eq!(value, v.start, "{}", v.name);
     }
