@@ -27,6 +27,15 @@
 //! tolerances instead of 0 and the default (in-process: the first of
 //! them instead of 0).
 //!
+//! `FOLDWING_BENCH_MODES=0,8,10,12,10+4` runs the aeroelastic cases with
+//! those `aeroelastic.modes` (the modal reduction; `m+f`: with
+//! `aeroelastic.folded_modes` f; default 0 alone). In the FMU
+//! the error columns are then against the full model's 0.1 ms reference;
+//! in-process the last column is the reduced model's difference to the
+//! full one (m = 0, the same 1 ms steps and tolerance; largest over 10 ms
+//! samples / largest of the full model's), and a row of the deployment
+//! core alone is the baseline.
+//!
 //! Each is timed with the out-of-plane aeroelastic model and without it
 //! (`aeroelastic.enabled = false`, the deployment core alone: the baseline,
 //! measured in the same run). Accuracy: the same run at 0.1 ms steps, exact
@@ -73,6 +82,28 @@ fn inputs(t: f64) -> (f64, f64) {
     )
 }
 
+/// The (`aeroelastic.modes`, `aeroelastic.folded_modes`) of
+/// FOLDWING_BENCH_MODES: `m` or `m+f`, comma-separated (default 0 alone).
+fn bench_modes() -> Vec<(i32, i32)> {
+    std::env::var("FOLDWING_BENCH_MODES")
+        .ok()
+        .map(|v| {
+            v.split(',')
+                .filter_map(|t| {
+                    let (m, f) = t.split_once('+').unwrap_or((t, "0"));
+                    Some((m.trim().parse().ok()?, f.trim().parse().ok()?))
+                })
+                .collect()
+        })
+        .unwrap_or_else(|| vec![(0, 0)])
+}
+
+thread_local! {
+    /// The (`aeroelastic.modes`, `aeroelastic.folded_modes`) the FMU
+    /// instances of [`instance`] get.
+    static MODES: std::cell::Cell<(i32, i32)> = const { std::cell::Cell::new((0, 0)) };
+}
+
 fn instance<'a>(
     fmu: &'a Fmu,
     name: &str,
@@ -81,6 +112,13 @@ fn instance<'a>(
 ) -> Result<Instance<'a>, Error> {
     let w = fmu.instantiate(name)?;
     w.set("aeroelastic.schedule_tolerance", tolerance)?;
+    let (modes, folded) = MODES.with(|m| m.get());
+    if modes != 0 {
+        w.set("aeroelastic.modes", f64::from(modes))?;
+    }
+    if folded != 0 {
+        w.set("aeroelastic.folded_modes", f64::from(folded))?;
+    }
     w.set("V", 250.0)?;
     w.set("rho", 1.1)?;
     w.set("alpha", 0.02)?;
@@ -216,11 +254,21 @@ fn rss_kb() -> f64 {
         * 4.0
 }
 
-/// The cases in-process with the model `mdl`: the times.
-fn in_process(mdl: &Arc<OutOfPlaneModel>, case: Case, span: f64) -> Times {
-    let mut m = FoldingWing::instantiate(&InstantiateContext::default())
-        .unwrap()
-        .with_model(mdl.clone());
+/// The cases in-process with the model `mdl` (None: the deployment core
+/// alone), reduced to `modes`: the times and the outputs every 10 ms.
+fn in_process(
+    mdl: Option<&Arc<OutOfPlaneModel>>,
+    modes: (i32, i32),
+    case: Case,
+    span: f64,
+) -> (Times, Vec<Vec<f64>>) {
+    let mut m = FoldingWing::instantiate(&InstantiateContext::default()).unwrap();
+    match mdl {
+        Some(mdl) => m = m.with_model(mdl.clone()),
+        None => m.set_boolean(vr::AEROELASTIC_ENABLED, false),
+    }
+    m.set_integer(vr::AEROELASTIC_MODES, modes.0);
+    m.set_integer(vr::AEROELASTIC_FOLDED_MODES, modes.1);
     m.set_real(vr::V, 250.0);
     m.set_real(vr::RHO, 1.1);
     m.set_real(vr::ALPHA, 0.02);
@@ -254,6 +302,7 @@ fn in_process(mdl: &Arc<OutOfPlaneModel>, case: Case, span: f64) -> Times {
     let steps = (span / H).round() as usize;
     let (start, cpu0) = (Instant::now(), cpu_seconds());
     let mut sink = 0.0;
+    let mut samples = Vec::new();
     for i in 0..steps {
         if case == Case::Varying {
             let (v, rho) = inputs(i as f64 * H);
@@ -262,18 +311,21 @@ fn in_process(mdl: &Arc<OutOfPlaneModel>, case: Case, span: f64) -> Times {
         }
         m.do_step(t, H, &mut NullLogger).unwrap();
         t = t0 + (i + 1) as f64 * H;
-        for r in [
+        let out = [
             vr::ALPHA1,
             vr::TIP_DEFLECTION,
             vr::AERO_LIFT,
             vr::ROOT_FORCE_Z,
             vr::ROOT_MOMENT_X,
-        ] {
-            sink += m.get_real(r);
+        ]
+        .map(|r| m.get_real(r));
+        sink += out.iter().sum::<f64>();
+        if (i + 1) % 10 == 0 {
+            samples.push(out.to_vec());
         }
     }
     assert!(sink.is_finite());
-    Times::since(start, cpu0)
+    (Times::since(start, cpu0), samples)
 }
 
 fn main() -> Result<(), Error> {
@@ -342,9 +394,12 @@ fn main() -> Result<(), Error> {
         let st = WingStructure::new(&p, &WingOptions::default()).unwrap();
         let mdl = Arc::new(OutOfPlaneModel::new(st, Arc::new(db)).map_err(Error::Usage)?);
         println!(
-            "in-process, the model trait, database {file}: {} states",
+            "in-process, the model trait, database {file}: {} states unreduced",
             mdl.states()
         );
+        println!();
+        println!("| case | aeroelastic.modes (states) | simulated / CPU time (/ wall) | baseline (deployment core alone) | ratio of CPU times | difference to aeroelastic.modes = 0: {} |", OUTPUTS.join(", "));
+        println!("|---|---|---|---|---|---|");
         for (case, name, span) in [
             (Case::Constant, "deployed, constant inputs", span),
             (
@@ -359,12 +414,43 @@ fn main() -> Result<(), Error> {
                     continue;
                 }
             }
-            let t = in_process(&mdl, case, span);
-            println!(
-                "| {name} | {:.2}x ({:.2}x wall) |",
-                span / t.cpu,
-                span / t.wall
-            );
+            let (base, _) = in_process(None, (0, 0), case, span);
+            let mut full: Option<Vec<Vec<f64>>> = None;
+            for modes in bench_modes() {
+                let reduced = Arc::new(
+                    OutOfPlaneModel::reduced_folded(
+                        mdl.structure.clone(),
+                        mdl.database.clone(),
+                        modes.0 as usize,
+                        modes.1 as usize,
+                    )
+                    .map_err(Error::Usage)?,
+                );
+                let (t, samples) = in_process(Some(&reduced), modes, case, span);
+                let err = match &full {
+                    Some(f) => rel_errors(&samples, f)
+                        .iter()
+                        .map(|e| format!("{e:.1e}"))
+                        .collect::<Vec<_>>()
+                        .join(", "),
+                    None if modes.0 == 0 => {
+                        full = Some(samples);
+                        "(the reference)".to_string()
+                    }
+                    None => "(list 0 first)".to_string(),
+                };
+                println!(
+                    "| {name} | {}{} ({}) | {:.2}x ({:.2}x wall) | {:.1}x ({:.1}x wall) | {:.4} | {err} |",
+                    modes.0,
+                    if modes.1 > 0 { format!(" + {} folded", modes.1) } else { String::new() },
+                    reduced.states(),
+                    span / t.cpu,
+                    span / t.wall,
+                    span / base.cpu,
+                    span / base.wall,
+                    base.cpu / t.cpu,
+                );
+            }
         }
         return Ok(());
     }
@@ -398,26 +484,30 @@ fn main() -> Result<(), Error> {
             .ok()
             .map(|v| v.split(',').filter_map(|t| t.trim().parse().ok()).collect())
             .unwrap_or_else(|| vec![0.0, default_tol]);
-        for tol in tolerances {
-            if case == Case::Constant && tol != 0.0 {
-                continue;
+        for modes in bench_modes() {
+            MODES.with(|m| m.set(modes));
+            for &tol in &tolerances {
+                if case == Case::Constant && tol != 0.0 {
+                    continue;
+                }
+                let (wall, samples) = run(&fmu, case, true, tol, H, span, false)?;
+                let n = fine.len();
+                let err: Vec<String> = rel_errors(&samples[..n], &fine)
+                    .iter()
+                    .map(|e| format!("{e:.1e}"))
+                    .collect();
+                rows.push((format!("{}+{}", modes.0, modes.1), tol, wall, err));
             }
-            let (wall, samples) = run(&fmu, case, true, tol, H, span, false)?;
-            let n = fine.len();
-            let err: Vec<String> = rel_errors(&samples[..n], &fine)
-                .iter()
-                .map(|e| format!("{e:.1e}"))
-                .collect();
-            rows.push((tol, wall, err));
         }
+        MODES.with(|m| m.set((0, 0)));
         let again = run(&fmu, case, false, 0.0, H, span, false)?.0;
         base = Times {
             wall: base.wall.min(again.wall),
             cpu: base.cpu.min(again.cpu),
         };
-        for (tol, t, err) in rows {
+        for (modes, tol, t, err) in rows {
             println!(
-                "| {name}, schedule_tolerance {tol} | {:.2}x ({:.2}x wall) | {:.1}x ({:.1}x wall) | {:.4} | {} |",
+                "| {name}, schedule_tolerance {tol}, aeroelastic.modes {modes} | {:.2}x ({:.2}x wall) | {:.1}x ({:.1}x wall) | {:.4} | {} |",
                 span / t.cpu,
                 span / t.wall,
                 span / base.cpu,

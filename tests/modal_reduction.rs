@@ -276,3 +276,86 @@ fn a_state_of_one_reduction_is_refused_by_another() {
     let mut c = make(6);
     c.deserialize(&b.serialize()).unwrap();
 }
+
+/// On the shipped database (31 coordinates, 248 states) at the deployed
+/// configuration, Mach 0.5 held (the sound speed set to 2 V), sea level:
+/// the reduced model's flutter speed against the full model's and p-k on
+/// the doublet lattice's own table (the default mesh, 12 normal modes,
+/// Mach 0.5), for m = 4 to 31.
+#[test]
+fn on_the_shipped_database_the_reduced_flutter_speed_approaches_the_full_one_and_pk() {
+    let Some(dir) = common::aero_resources() else {
+        return;
+    };
+    let db = Arc::new(
+        Database::read(&dir.join(foldingwing::timedomain::database::FILE_NAME)).unwrap(),
+    );
+    let p = Params::default();
+    let wing = WingStructure::new(&p, &WingOptions::default()).unwrap();
+    let mach = 0.5;
+    let flutter = |m: &OutOfPlaneModel| {
+        let sch = |v: f64| Schedule {
+            theta1: p.lock_theta1,
+            phi: p.lock_phi,
+            speed: v,
+            density: RHO,
+            sound_speed: v / mach,
+        };
+        let growth = |v: f64| critical(m, &sch(v)).re;
+        let (mut lo, mut hi) = (200.0, 200.0);
+        while growth(hi) < 0.0 {
+            lo = hi;
+            hi += 50.0;
+            assert!(hi < 4000.0, "no flutter below 4000 m/s");
+        }
+        while hi - lo > 1e-6 * hi {
+            let mid = 0.5 * (lo + hi);
+            if growth(mid) > 0.0 {
+                hi = mid
+            } else {
+                lo = mid
+            }
+        }
+        let vf = 0.5 * (lo + hi);
+        (vf, critical(m, &sch(vf)).im / (2.0 * PI))
+    };
+    let full = OutOfPlaneModel::new(wing.clone(), db.clone()).unwrap();
+    let (vf, hz) = flutter(&full);
+    let speeds: Vec<f64> = (0..150).map(|i| 300.0 + i as f64 * 20.0).collect();
+    let pk = analyse(
+        &wing,
+        p.lock_theta1,
+        p.lock_phi,
+        RHO,
+        &speeds,
+        MachRule::Fixed(mach),
+        &WingFlutterOptions {
+            modes: 12,
+            ..Default::default()
+        },
+    )
+    .unwrap()
+    .pk
+    .flutter()
+    .map(|f| (f.speed, f.freq_hz));
+    println!(
+        "Mach {mach}, rho {RHO}: full state space ({} states) {vf:.1} m/s at {hz:.1} Hz; p-k (12 modes) {pk:?}",
+        full.states()
+    );
+    for m in [4, 6, 8, 10, 12, 15, 31] {
+        let r = OutOfPlaneModel::reduced(wing.clone(), db.clone(), m).unwrap();
+        let (v, f) = flutter(&r);
+        let against_pk = pk.map_or(f64::NAN, |(s, _)| 100.0 * (v / s - 1.0));
+        println!(
+            "m = {m:2} ({:3} states): {v:.1} m/s at {f:.1} Hz: {:+.3} % against the full model, {against_pk:+.3} % against p-k",
+            r.states(),
+            100.0 * (v / vf - 1.0)
+        );
+        if m >= 10 {
+            assert!((v / vf - 1.0).abs() < 0.01, "m = {m}: {v} vs {vf}");
+        }
+        if m == 31 {
+            assert!((v / vf - 1.0).abs() < 1e-5, "m = {m}: {v} vs {vf}");
+        }
+    }
+}

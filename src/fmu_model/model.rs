@@ -150,6 +150,8 @@ pub struct FoldingWing {
     schedule_tolerance: f64,
     /// `aeroelastic.modes`: 0 no reduction, else the normal modes kept.
     modes: u32,
+    /// `aeroelastic.folded_modes`: the folded wing's modes added.
+    folded_modes: u32,
     given: Option<Given>,
     /// The out-of-plane motion, when the aeroelastic model runs.
     out_of_plane: Option<OutOfPlane>,
@@ -178,7 +180,7 @@ const STATE_VERSION: u16 = 4;
 /// `aeroelastic.modes`: an FMU reset per case of a sweep builds the
 /// structure (and projects the database) once (immutable data only: the
 /// instances' computations stay their own).
-type ModelCache = Mutex<HashMap<(u64, u32), Arc<OutOfPlaneModel>>>;
+type ModelCache = Mutex<HashMap<(u64, (usize, usize)), Arc<OutOfPlaneModel>>>;
 
 fn model_cache() -> &'static ModelCache {
     static CACHE: OnceLock<ModelCache> = OnceLock::new();
@@ -231,6 +233,7 @@ impl FoldingWing {
             request: AeroelasticRequest::IfAvailable,
             schedule_tolerance: variables::SCHEDULE_TOLERANCE,
             modes: 0,
+            folded_modes: 0,
             given: None,
             out_of_plane: None,
             transonic: false,
@@ -388,6 +391,19 @@ impl FoldingWing {
         }
     }
 
+    /// The reduction asked for: (`aeroelastic.modes`,
+    /// `aeroelastic.folded_modes`), the folded ones only with deployed ones
+    /// ([`OutOfPlaneModel::reduction`]'s convention).
+    fn reduction(&self) -> (usize, usize) {
+        let modes = self.modes as usize;
+        let folded = if modes == 0 {
+            0
+        } else {
+            self.folded_modes as usize
+        };
+        (modes, folded)
+    }
+
     /// Load or take the out-of-plane model, as `aeroelastic.enabled` asks.
     fn build_out_of_plane(
         &self,
@@ -402,20 +418,22 @@ impl FoldingWing {
                     "the out-of-plane model given to this instance was built for other structural parameters",
                 ));
             }
-            if m.modes() as u32 != self.modes {
+            if m.reduction() != self.reduction() {
                 if m.modes() != 0 {
                     return Err(ModelError::new(format!(
-                        "the out-of-plane model given to this instance is reduced to {} modes, aeroelastic.modes = {}",
-                        m.modes(),
-                        self.modes
+                        "the out-of-plane model given to this instance is reduced to {:?} (deployed, folded) modes, aeroelastic.modes and aeroelastic.folded_modes ask for {:?}",
+                        m.reduction(),
+                        self.reduction()
                     )));
                 }
                 // A full model given: reduce it as asked.
+                let (modes, folded) = self.reduction();
                 Arc::new(
-                    OutOfPlaneModel::reduced(
+                    OutOfPlaneModel::reduced_folded(
                         m.structure.clone(),
                         m.database.clone(),
-                        self.modes as usize,
+                        modes,
+                        folded,
                     )
                     .map_err(ModelError::new)?,
                 )
@@ -450,7 +468,7 @@ impl FoldingWing {
                 logger.log(LogCategory::All, m)
             })
             .map_err(|e| ModelError::new(e.to_string()))?;
-            let key = (db.hash, self.modes);
+            let key = (db.hash, self.reduction());
             let cached = model_cache().lock().unwrap().get(&key).cloned();
             match cached {
                 Some(m) => m,
@@ -458,8 +476,9 @@ impl FoldingWing {
                     let o = DatabaseOptions::for_params(&self.params);
                     let st = WingStructure::new(&self.params, &o.wing)
                         .map_err(|e| ModelError::new(e.to_string()))?;
+                    let (modes, folded) = self.reduction();
                     let m = Arc::new(
-                        OutOfPlaneModel::reduced(st, db.clone(), self.modes as usize)
+                        OutOfPlaneModel::reduced_folded(st, db.clone(), modes, folded)
                             .map_err(ModelError::new)?,
                     );
                     model_cache().lock().unwrap().insert(key, m.clone());
@@ -817,6 +836,7 @@ impl Fmi2Model for FoldingWing {
     fn get_integer(&mut self, r: u32) -> i32 {
         match r {
             vr::AEROELASTIC_MODES => self.modes as i32,
+            vr::AEROELASTIC_FOLDED_MODES => self.folded_modes as i32,
             _ => 0,
         }
     }
@@ -826,6 +846,9 @@ impl Fmi2Model for FoldingWing {
         if r == vr::AEROELASTIC_MODES {
             // (The table's range, 0 to MAX_MODES, is checked before.)
             self.modes = value.max(0) as u32;
+            self.drop_early_model();
+        } else if r == vr::AEROELASTIC_FOLDED_MODES {
+            self.folded_modes = value.max(0) as u32;
             self.drop_early_model();
         }
     }
@@ -953,6 +976,7 @@ impl Fmi2Model for FoldingWing {
         out.push(self.transonic as u8);
         out.extend_from_slice(&self.schedule_tolerance.to_le_bytes());
         out.extend_from_slice(&self.modes.to_le_bytes());
+        out.extend_from_slice(&self.folded_modes.to_le_bytes());
         // (A model built early for the outputs is no state: at rest, and
         // built again from the parameters when they are read.)
         match self.out_of_plane.as_ref().filter(|_| !self.early) {
@@ -1051,7 +1075,11 @@ impl Fmi2Model for FoldingWing {
             return Err(bad("values out of range"));
         }
         restored.modes = u32::from_le_bytes(r.take::<4>().ok_or_else(|| bad("truncated"))?);
-        if restored.modes > variables::MAX_MODES as u32 {
+        restored.folded_modes =
+            u32::from_le_bytes(r.take::<4>().ok_or_else(|| bad("truncated"))?);
+        if restored.modes > variables::MAX_MODES as u32
+            || restored.folded_modes > variables::MAX_MODES as u32
+        {
             return Err(bad("values out of range"));
         }
         restored.resource_dir = self.resource_dir.clone();
@@ -1065,11 +1093,11 @@ impl Fmi2Model for FoldingWing {
                         "it holds out-of-plane states but this instance runs without the aeroelastic model",
                     ));
                 };
-                if mine.model.modes() as u32 != restored.modes {
+                if mine.model.reduction() != restored.reduction() {
+                    let (m, f) = restored.reduction();
+                    let (mm, mf) = mine.model.reduction();
                     return Err(bad(&format!(
-                        "its out-of-plane states are those of aeroelastic.modes = {}, this instance runs with aeroelastic.modes = {}",
-                        restored.modes,
-                        mine.model.modes()
+                        "its out-of-plane states are those of aeroelastic.modes = {m} (aeroelastic.folded_modes = {f}), this instance runs with aeroelastic.modes = {mm} (aeroelastic.folded_modes = {mf})"
                     )));
                 }
                 if count as usize != mine.stored_state().len()

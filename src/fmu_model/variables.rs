@@ -75,6 +75,7 @@ pub mod vr {
     pub const AEROELASTIC_ENABLED: u32 = 128;
     pub const SCHEDULE_TOLERANCE: u32 = 129;
     pub const AEROELASTIC_MODES: u32 = 130;
+    pub const AEROELASTIC_FOLDED_MODES: u32 = 131;
 
     pub const THETA1: u32 = 200;
     pub const THETA2: u32 = 201;
@@ -282,7 +283,7 @@ pub fn default_params() -> Params {
     Params::paper_table1()
 }
 
-static VARIABLES: [Variable; 86] = {
+static VARIABLES: [Variable; 87] = {
     use Causality::*;
     use Variability::*;
     const D: Params = PAPER_TABLE1;
@@ -372,6 +373,8 @@ static VARIABLES: [Variable; 86] = {
             "the out-of-plane matrices (exact exponential of the step) are recomputed once theta1 or phi (rad) or, relatively, V, rho or the Mach number have moved by more than this from where they were computed; within it the step is corrected to the current schedule by exponential time differencing (ETD2RK, second order in the step); 0 recomputes at every change (exact schedule, one exponential of 279 x 279 per step while the wing opens or the flight conditions change)"),
         integer_parameter("aeroelastic.modes", vr::AEROELASTIC_MODES, 0, 0, MAX_MODES,
             "modal reduction of the out-of-plane model: 0 (the default) integrates all 31 structural coordinates (248 states); m = 1 to 31 projects them onto the m lowest normal modes of the deployed wing (one fixed basis q = T eta: states 2 m + 6 m, a Ritz projection valid at every configuration and most accurate near the deployed one), so that the exponentials and steps shrink with (8 m)^2 to ^3; m = 10 (80 states) keeps the deployed flutter speed within 1 % and runs several times faster with V and rho changing (docs/timedomain.md)"),
+        integer_parameter("aeroelastic.folded_modes", vr::AEROELASTIC_FOLDED_MODES, 0, 0, MAX_MODES,
+            "with aeroelastic.modes > 0: adds the lowest this many normal modes of the folded wing (phi = 0) to the reduction's basis, mass-orthonormalized against the deployed ones (vectors they already span are dropped), so that the deflections during the deployment are represented too; 0 (the default) keeps the deployed modes alone; ignored with aeroelastic.modes = 0 (docs/timedomain.md)"),
         // ---- outputs -------------------------------------------------------
         output("theta1", vr::THETA1, 0.0, "rad", "inner wing angle about the root pin, from +x toward +y"),
         output("theta2", vr::THETA2, 0.0, "rad", "theta1 - phi (the paper's absolute outer angle, up to the sense of phi)"),

@@ -128,6 +128,10 @@ pub struct OutOfPlaneModel {
     /// The rows of alpha1 = q_0 and beta1 = q_1 (the root coordinates) in
     /// the model's coordinates (with `basis`).
     root_rows: Option<[DVector<f64>; 2]>,
+    /// The request the basis was built for: (the deployed wing's modes,
+    /// the folded wing's modes added) ([`Self::reduced_folded`]); (0, 0)
+    /// unreduced.
+    reduction: (usize, usize),
 }
 
 impl OutOfPlaneModel {
@@ -154,6 +158,7 @@ impl OutOfPlaneModel {
             tip,
             basis: None,
             root_rows: None,
+            reduction: (0, 0),
         })
     }
 
@@ -182,16 +187,105 @@ impl OutOfPlaneModel {
                 "aeroelastic.modes = {modes}: the structure has {n} coordinates (allowed 0, no reduction, or 1 to {n})"
             ));
         }
-        let full = Self::new(structure, database)?;
-        let t = full
-            .structure
-            .normal_modes(full.structure.params.lock_phi, modes)
+        let t = structure
+            .normal_modes(structure.params.lock_phi, modes)
             .map_err(|e| e.to_string())?
             .shapes;
         if t.ncols() != modes {
             return Err(format!(
                 "aeroelastic.modes = {modes}: only {} normal modes found",
                 t.ncols()
+            ));
+        }
+        Self::on_basis(structure, database, t)
+    }
+
+    /// [`Self::reduced`] with the basis augmented by the `folded` lowest
+    /// normal modes of the folded wing (phi = 0), mass-orthonormalized
+    /// against the deployed ones ([`Self::augmented_basis`]): the
+    /// deployed modes alone represent the folded wing's deflections badly
+    /// (docs/timedomain.md, "Modal reduction"). `folded` = 0 is
+    /// [`Self::reduced`]; without deployed modes (`modes` = 0) there is no
+    /// reduction and `folded` is ignored.
+    pub fn reduced_folded(
+        structure: WingStructure,
+        database: Arc<Database>,
+        modes: usize,
+        folded: usize,
+    ) -> Result<Self, String> {
+        if modes == 0 || folded == 0 {
+            return Self::reduced(structure, database, modes);
+        }
+        let n = structure.len();
+        if modes > n || folded > n {
+            return Err(format!(
+                "aeroelastic.modes = {modes}, aeroelastic.folded_modes = {folded}: the structure has {n} coordinates (allowed 0 to {n} each)"
+            ));
+        }
+        let t = Self::augmented_basis(&structure, modes, &[(0.0, folded)])?;
+        let mut m = Self::on_basis(structure, database, t)?;
+        m.reduction = (modes, folded);
+        Ok(m)
+    }
+
+    /// The request the model's basis was built for: (deployed modes,
+    /// folded modes added); (0, 0) without a reduction.
+    pub fn reduction(&self) -> (usize, usize) {
+        self.reduction
+    }
+
+    /// A Ritz basis of the deployed wing's `modes` lowest normal modes
+    /// augmented by the `count` lowest at each fold angle `phi` (rad) of
+    /// `extra`, mass-orthonormalized in that order (modified Gram-Schmidt
+    /// in the M inner product; vectors that the earlier ones span to 1e-8
+    /// are dropped): for [`Self::on_basis`].
+    pub fn augmented_basis(
+        structure: &WingStructure,
+        modes: usize,
+        extra: &[(f64, usize)],
+    ) -> Result<DMatrix<f64>, String> {
+        let m = structure.mass();
+        let mut cols: Vec<DVector<f64>> = Vec::new();
+        let mut sets = vec![(structure.params.lock_phi, modes)];
+        sets.extend_from_slice(extra);
+        for (phi, count) in sets {
+            let shapes = structure
+                .normal_modes(phi, count)
+                .map_err(|e| e.to_string())?
+                .shapes;
+            for v in shapes.column_iter() {
+                let mut v = v.into_owned();
+                let before = (v.transpose() * m * &v)[(0, 0)].sqrt();
+                for _ in 0..2 {
+                    for c in &cols {
+                        let a = (c.transpose() * m * &v)[(0, 0)];
+                        v.axpy(-a, c, 1.0);
+                    }
+                }
+                let norm = (v.transpose() * m * &v)[(0, 0)].sqrt();
+                if norm > 1e-8 * before {
+                    cols.push(v / norm);
+                }
+            }
+        }
+        Ok(DMatrix::from_columns(&cols))
+    }
+
+    /// The model in the coordinates eta of q = T eta for any Ritz basis
+    /// `t` (n x m, full column rank; mass-normalized normal modes in
+    /// [`Self::reduced`]).
+    pub fn on_basis(
+        structure: WingStructure,
+        database: Arc<Database>,
+        t: DMatrix<f64>,
+    ) -> Result<Self, String> {
+        let full = Self::new(structure, database)?;
+        if t.nrows() != full.structure.len() || t.ncols() == 0 {
+            return Err(format!(
+                "the basis is {} x {}, the structure has {} coordinates",
+                t.nrows(),
+                t.ncols(),
+                full.structure.len()
             ));
         }
         let tt = t.transpose();
@@ -206,6 +300,7 @@ impl OutOfPlaneModel {
             outer: rows(&full.outer),
             tip: &tt * &full.tip,
             root_rows: Some([t.row(0).transpose(), t.row(1).transpose()]),
+            reduction: (t.ncols(), 0),
             basis: Some(t),
             structure: full.structure,
         })
