@@ -64,9 +64,15 @@ fn model(p: &Params) -> Arc<OutOfPlaneModel> {
 /// An initialized instance with the coarse model and parameters `p`,
 /// deployed (the built-in charge, 5 ms steps to 0.2 s, in vacuum at rest).
 fn deployed(p: &Params) -> FoldingWing {
+    deployed_with(p, 0)
+}
+
+/// [`deployed`] with `aeroelastic.modes` = `modes`.
+fn deployed_with(p: &Params, modes: i32) -> FoldingWing {
     let mut m = FoldingWing::instantiate(&InstantiateContext::default())
         .unwrap()
         .with_model(model(p));
+    m.set_integer(vr::AEROELASTIC_MODES, modes);
     m.setup_experiment(0.0, None);
     m.set_real(vr::DAMPING, p.damping);
     m.exit_initialization(&mut VecLogger::default()).unwrap();
@@ -203,8 +209,20 @@ fn critical(m: &OutOfPlaneModel, s: &Schedule) -> Complex64 {
 
 #[test]
 fn the_fmu_pulse_response_follows_the_state_space_eigenvalues_and_flutters_at_its_speed() {
+    pulse_response(0);
+}
+
+/// The same with the modal reduction (`aeroelastic.modes` = 10 of the 19
+/// coordinates): the FMU's response against the reduced state space's
+/// eigenvalues.
+#[test]
+fn the_reduced_fmu_pulse_response_follows_the_reduced_state_space_eigenvalues() {
+    pulse_response(10);
+}
+
+fn pulse_response(modes: i32) {
     let p = Params::default();
-    let start = deployed(&p);
+    let start = deployed_with(&p, modes);
     let mdl = start.out_of_plane().unwrap().model.clone();
     let sch = |v: f64| Schedule {
         theta1: p.lock_theta1,
