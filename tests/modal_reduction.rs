@@ -15,9 +15,9 @@
 mod common;
 
 use foldingwing::aero::MeshOptions;
-use foldingwing::fmi::{Fmi2Model, InstantiateContext, VecLogger};
 use foldingwing::flutter::wing::{analyse, WingFlutterOptions};
 use foldingwing::flutter::MachRule;
+use foldingwing::fmi::{Fmi2Model, InstantiateContext, VecLogger};
 use foldingwing::fmu_model::variables::vr;
 use foldingwing::fmu_model::FoldingWing;
 use foldingwing::model::params::Params;
@@ -205,7 +205,11 @@ fn with_every_mode_the_reduction_is_a_similarity_transform() {
     // come in clusters that no ordering pairs up).
     let worst = a
         .iter()
-        .map(|x| b.iter().map(|y| (x - y).norm()).fold(f64::INFINITY, f64::min))
+        .map(|x| {
+            b.iter()
+                .map(|y| (x - y).norm())
+                .fold(f64::INFINITY, f64::min)
+        })
         .fold(0.0, f64::max);
     println!("eigenvalues, all modes against none: {worst:.2e} of the largest {top:.3e}");
     assert!(worst < 1e-8 * top, "{worst}");
@@ -250,7 +254,10 @@ fn with_every_mode_the_reduction_is_a_similarity_transform() {
             .map(|(x, y)| (x[k] - y[k]).abs())
             .fold(0.0, f64::max);
         println!("output {k}: all modes against none {diff:.2e} of {top:.3e}");
-        assert!(top > 0.0 && diff <= 1e-7 * top, "output {k}: {diff} of {top}");
+        assert!(
+            top > 0.0 && diff <= 1e-7 * top,
+            "output {k}: {diff} of {top}"
+        );
     }
 }
 
@@ -287,9 +294,8 @@ fn on_the_shipped_database_the_reduced_flutter_speed_approaches_the_full_one_and
     let Some(dir) = common::aero_resources() else {
         return;
     };
-    let db = Arc::new(
-        Database::read(&dir.join(foldingwing::timedomain::database::FILE_NAME)).unwrap(),
-    );
+    let db =
+        Arc::new(Database::read(&dir.join(foldingwing::timedomain::database::FILE_NAME)).unwrap());
     let p = Params::default();
     let wing = WingStructure::new(&p, &WingOptions::default()).unwrap();
     let mach = 0.5;

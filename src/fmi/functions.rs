@@ -34,9 +34,9 @@ use super::bindings::{
 use super::instance::{Instance, INSTANCE_MAGIC};
 use super::logging::CallbackLogger;
 use super::model::{Fmi2Model, InstantiateContext};
-use super::variable::ValueType;
 use super::resource_uri::resource_dir;
 use super::state::{legal, State, StateMask};
+use super::variable::ValueType;
 
 /// The text of a panic payload.
 fn panic_text(payload: &(dyn Any + Send)) -> String {

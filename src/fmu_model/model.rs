@@ -1075,8 +1075,7 @@ impl Fmi2Model for FoldingWing {
             return Err(bad("values out of range"));
         }
         restored.modes = u32::from_le_bytes(r.take::<4>().ok_or_else(|| bad("truncated"))?);
-        restored.folded_modes =
-            u32::from_le_bytes(r.take::<4>().ok_or_else(|| bad("truncated"))?);
+        restored.folded_modes = u32::from_le_bytes(r.take::<4>().ok_or_else(|| bad("truncated"))?);
         if restored.modes > variables::MAX_MODES as u32
             || restored.folded_modes > variables::MAX_MODES as u32
         {

@@ -1687,11 +1687,14 @@ impl OutOfPlaneModel {
             d.row_mut(r).copy_from(&(air_d.row(a) + (&wt * &br) * sign));
             e[r] = air_e[a];
         }
-        let flap = p.flap_k * (1.0 + 6.0 * p.flap_eta * self.structure.options.flap_deflection.powi(2));
+        let flap =
+            p.flap_k * (1.0 + 6.0 * p.flap_eta * self.structure.options.flap_deflection.powi(2));
         match &self.root_rows {
             Some([a, b]) => {
-                c.view_mut((8, 0), (1, n)).copy_from(&(a.transpose() * p.torsion_k));
-                c.view_mut((9, 0), (1, n)).copy_from(&(b.transpose() * flap));
+                c.view_mut((8, 0), (1, n))
+                    .copy_from(&(a.transpose() * p.torsion_k));
+                c.view_mut((9, 0), (1, n))
+                    .copy_from(&(b.transpose() * flap));
             }
             None => {
                 c[(8, 0)] = p.torsion_k;
