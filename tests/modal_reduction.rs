@@ -365,3 +365,28 @@ fn on_the_shipped_database_the_reduced_flutter_speed_approaches_the_full_one_and
         }
     }
 }
+
+/// Through the C API: aeroelastic.modes is an Integer parameter, 0 at the
+/// start, and a value outside 0 to 31 is an fmi2Error that names it and
+/// its range, setting nothing.
+#[test]
+fn an_out_of_range_mode_count_is_refused_by_name_through_the_c_api() {
+    let fmu = common::load();
+    let w = fmu.instantiate("modes").unwrap();
+    let r = fmu.value_reference("aeroelastic.modes").unwrap();
+    for bad in [-1, 32, 1000] {
+        assert!(w.set_integer(&[r], &[bad]).is_err(), "{bad}");
+        let said = w
+            .log()
+            .iter()
+            .any(|e| e.message.contains("aeroelastic.modes") && e.message.contains("[0, 31]"));
+        assert!(said, "{:#?}", w.log());
+    }
+    w.setup_experiment(0.0, None).unwrap();
+    w.enter_initialization_mode().unwrap();
+    assert_eq!(w.get_integer(&[r]).unwrap(), vec![0]);
+    w.set_integer(&[r], &[10]).unwrap();
+    assert_eq!(w.get_integer(&[r]).unwrap(), vec![10]);
+    // A Real call on it is refused too.
+    assert!(w.set_real(&[r], &[10.0]).is_err());
+}
