@@ -1531,6 +1531,59 @@ mod tests {
         })
     }
 
+    /// The projected database is T^T Q T of the original at any point
+    /// between the grid's (interpolation commutes with the projection),
+    /// at every k, with Roger's layout rebuilt on m lag states per lag;
+    /// the output rows are rows T, the incidence T^T f_alpha.
+    #[test]
+    fn the_projected_database_is_the_projection_of_the_interpolated_one() {
+        let db = built();
+        let (n, m) = (db.n, 5);
+        let t = DMatrix::from_fn(n, m, |i, j| ((1 + i * 7 + j * 3) as f64).sin());
+        let r = db.project(&t);
+        assert_eq!(
+            (r.n, r.lag_states(), r.lags.len()),
+            (m, db.lags.len() * m, db.lags.len())
+        );
+        assert!(r.is_roger_layout());
+        let (theta1, phi, mach) = (db.theta1[0], 2.7, 0.3);
+        let (full, red) = (
+            db.rational(theta1, phi, mach),
+            r.rational(theta1, phi, mach),
+        );
+        for k in [0.0, 0.05, 0.2, 0.5] {
+            let want = t.transpose().map(|v| Complex64::new(v, 0.0))
+                * full.eval(k)
+                * t.map(|v| Complex64::new(v, 0.0));
+            let got = red.eval(k);
+            assert!((&got - &want).norm() <= 1e-12 * want.norm(), "k = {k}");
+        }
+        let (ef, er) = (db.extras(theta1, phi, mach), r.extras(theta1, phi, mach));
+        let close =
+            |a: &DMatrix<f64>, b: &DMatrix<f64>| (a - b).norm() <= 1e-12 * b.norm().max(1e-300);
+        assert!(close(&er.a0, &(&ef.a0 * &t)));
+        assert!(close(&er.a2, &(&ef.a2 * &t)));
+        let ft = t.transpose() * &ef.f_alpha;
+        assert!((&er.f_alpha - &ft).norm() <= 1e-12 * ft.norm());
+        // The output rows' lag part on the reduced lag states: the output
+        // rows at k evaluate to (outputs at k) T.
+        let (of, or) = (
+            point_outputs(&db.interpolate_point(theta1, phi, mach), &db.roots, &db.e),
+            point_outputs(&r.interpolate_point(theta1, phi, mach), &r.roots, &r.e),
+        );
+        for k in [0.05, 0.3] {
+            let want = of.eval(k) * t.map(|v| Complex64::new(v, 0.0));
+            assert!(
+                (or.eval(k) - &want).norm() <= 1e-12 * want.norm(),
+                "k = {k}"
+            );
+        }
+        // The identity projects onto the database itself.
+        let same = db.project(&DMatrix::identity(n, n));
+        assert_eq!(same.points.len(), db.points.len());
+        assert!(close(&same.points[1].d, &db.points[1].d) && same.e == db.e);
+    }
+
     #[test]
     fn subsonic_fits_are_within_one_percent_and_exact_at_k_zero() {
         let db = built();
