@@ -1075,6 +1075,97 @@ impl Database {
         }
     }
 
+    /// Whether the lag states are Roger's: N_L = L n roots in L blocks of n
+    /// equal values (the lags), with E the stacked identity.
+    fn is_roger_layout(&self) -> bool {
+        let (n, l) = (self.n, self.lags.len());
+        l > 0
+            && self.roots.len() == l * n
+            && self.e.shape() == (l * n, n)
+            && (0..l).all(|k| {
+                (0..n).all(|i| {
+                    self.roots[k * n + i] == -self.lags[k]
+                        && (0..n).all(|j| self.e[(k * n + i, j)] == if i == j { 1.0 } else { 0.0 })
+                })
+            })
+    }
+
+    /// The database in the coordinates eta of q = T eta (`t`: n x m, the
+    /// columns a Ritz basis, normal modes say), every grid point projected
+    /// once: Q_hh -> T^T Q T (A0, A1, A2 and D's blocks), the output rows
+    /// -> rows T, the incidence forces -> T^T f_alpha. Roger's layout is
+    /// rebuilt with L blocks of m lag states (D_l -> T^T D_l T, E the
+    /// stacked identity of m: L m lag states instead of L n); any other
+    /// form keeps its lag states (D -> T^T D, E -> E T, output D as it
+    /// is). Interpolation commutes with the projection (both linear), so
+    /// the projected database's Q at any (theta1, phi, Mach) is T^T Q T of
+    /// the original's. The grid, the k table, the flutter table and the
+    /// hash (of the shaping parameters, which T does not change) are kept.
+    pub fn project(&self, t: &DMatrix<f64>) -> Database {
+        assert_eq!(t.nrows(), self.n, "the basis must have n rows");
+        let (n, m) = (self.n, t.ncols());
+        let tt = t.transpose();
+        let roger = self.is_roger_layout();
+        let lags = self.lags.len();
+        let (roots, e) = if roger {
+            let mut e = DMatrix::zeros(lags * m, m);
+            let mut roots = Vec::with_capacity(lags * m);
+            for (k, beta) in self.lags.iter().enumerate() {
+                for i in 0..m {
+                    e[(k * m + i, i)] = 1.0;
+                    roots.push(-beta);
+                }
+            }
+            (roots, e)
+        } else {
+            (self.roots.clone(), &self.e * t)
+        };
+        let points = self
+            .points
+            .iter()
+            .map(|p| {
+                let (d, out_d) = if roger {
+                    let mut d = DMatrix::zeros(m, lags * m);
+                    let mut out_d = DMatrix::zeros(p.out_d.nrows(), lags * m);
+                    for k in 0..lags {
+                        d.columns_mut(k * m, m)
+                            .copy_from(&(&tt * p.d.columns(k * n, n) * t));
+                        out_d
+                            .columns_mut(k * m, m)
+                            .copy_from(&(p.out_d.columns(k * n, n) * t));
+                    }
+                    (d, out_d)
+                } else {
+                    (&tt * &p.d, p.out_d.clone())
+                };
+                GridPoint {
+                    a: std::array::from_fn(|c| &tt * &p.a[c] * t),
+                    d,
+                    out_a: std::array::from_fn(|c| &p.out_a[c] * t),
+                    out_d,
+                    incidence: &tt * &p.incidence,
+                    out_incidence: p.out_incidence.clone(),
+                    fit_error: p.fit_error,
+                    output_fit_error: p.output_fit_error,
+                }
+            })
+            .collect();
+        Database {
+            hash: self.hash,
+            n: m,
+            semichord: self.semichord,
+            theta1: self.theta1.clone(),
+            phi: self.phi.clone(),
+            mach: self.mach.clone(),
+            k: self.k.clone(),
+            lags: if roger { self.lags.clone() } else { Vec::new() },
+            roots,
+            e,
+            points,
+            flutter: self.flutter.clone(),
+        }
+    }
+
     /// The worst fit error of Q_hh over the grid.
     pub fn worst_fit_error(&self) -> f64 {
         self.points.iter().map(|p| p.fit_error).fold(0.0, f64::max)
@@ -1438,6 +1529,59 @@ mod tests {
             let (p, o) = small();
             Database::build(&p, &o, &mut |_| {}).unwrap()
         })
+    }
+
+    /// The projected database is T^T Q T of the original at any point
+    /// between the grid's (interpolation commutes with the projection),
+    /// at every k, with Roger's layout rebuilt on m lag states per lag;
+    /// the output rows are rows T, the incidence T^T f_alpha.
+    #[test]
+    fn the_projected_database_is_the_projection_of_the_interpolated_one() {
+        let db = built();
+        let (n, m) = (db.n, 5);
+        let t = DMatrix::from_fn(n, m, |i, j| ((1 + i * 7 + j * 3) as f64).sin());
+        let r = db.project(&t);
+        assert_eq!(
+            (r.n, r.lag_states(), r.lags.len()),
+            (m, db.lags.len() * m, db.lags.len())
+        );
+        assert!(r.is_roger_layout());
+        let (theta1, phi, mach) = (db.theta1[0], 2.7, 0.3);
+        let (full, red) = (
+            db.rational(theta1, phi, mach),
+            r.rational(theta1, phi, mach),
+        );
+        for k in [0.0, 0.05, 0.2, 0.5] {
+            let want = t.transpose().map(|v| Complex64::new(v, 0.0))
+                * full.eval(k)
+                * t.map(|v| Complex64::new(v, 0.0));
+            let got = red.eval(k);
+            assert!((&got - &want).norm() <= 1e-12 * want.norm(), "k = {k}");
+        }
+        let (ef, er) = (db.extras(theta1, phi, mach), r.extras(theta1, phi, mach));
+        let close =
+            |a: &DMatrix<f64>, b: &DMatrix<f64>| (a - b).norm() <= 1e-12 * b.norm().max(1e-300);
+        assert!(close(&er.a0, &(&ef.a0 * &t)));
+        assert!(close(&er.a2, &(&ef.a2 * &t)));
+        let ft = t.transpose() * &ef.f_alpha;
+        assert!((&er.f_alpha - &ft).norm() <= 1e-12 * ft.norm());
+        // The output rows' lag part on the reduced lag states: the output
+        // rows at k evaluate to (outputs at k) T.
+        let (of, or) = (
+            point_outputs(&db.interpolate_point(theta1, phi, mach), &db.roots, &db.e),
+            point_outputs(&r.interpolate_point(theta1, phi, mach), &r.roots, &r.e),
+        );
+        for k in [0.05, 0.3] {
+            let want = of.eval(k) * t.map(|v| Complex64::new(v, 0.0));
+            assert!(
+                (or.eval(k) - &want).norm() <= 1e-12 * want.norm(),
+                "k = {k}"
+            );
+        }
+        // The identity projects onto the database itself.
+        let same = db.project(&DMatrix::identity(n, n));
+        assert_eq!(same.points.len(), db.points.len());
+        assert!(close(&same.points[1].d, &db.points[1].d) && same.e == db.e);
     }
 
     #[test]
