@@ -313,7 +313,7 @@ fn flutter(db: &Database, p: &Params, o: &DatabaseOptions, mach: f64) -> Result<
                 // The eigenvalue with the largest real part just above.
                 // Balanced, then Schur (as the table's largest_real_part).
                 let a = assemble_rational(&st, &aero, db.semichord, v * (1.0 + 1e-3), rho).a;
-                let ev = bounded_eigenvalues(a).ok_or("no Schur form")?;
+                let ev = bounded_eigenvalues(a, 10).ok_or("no Schur form")?;
                 let z = ev
                     .iter()
                     .copied()

@@ -79,8 +79,8 @@ fn eigenvalues(m: &OutOfPlaneModel, s: &Schedule) -> Vec<Complex64> {
     let n = a.nrows();
     match nalgebra::linalg::Schur::try_new(a, f64::EPSILON, 1000 * n) {
         Some(schur) => schur.complex_eigenvalues().iter().copied().collect(),
-        // (Where the balanced form does not converge: unbalanced.)
-        None => ss.eigenvalues(),
+        // (Where the balanced form does not converge: unbalanced, unbounded.)
+        None => ss.a.complex_eigenvalues().iter().copied().collect(),
     }
 }
 

@@ -207,7 +207,7 @@ impl<M: Fmi2Model> Instance<M> {
 
     /// Whether the model has any variable of type `t`.
     pub fn has_type(&self, t: ValueType) -> bool {
-        self.variables.values().any(|v| v.value_type == t)
+        self.variables.iter().any(|(_, v)| v.value_type == t)
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), String> {
@@ -237,9 +237,12 @@ impl<M: Fmi2Model> Instance<M> {
             }
         }
         for (&vr, &value) in vrs.iter().zip(values) {
-            self.model
-                .validate_integer(vr, value, phase)
-                .map_err(|e| format!("{} = {value} refused: {e}", self.variables[&vr].name))?;
+            self.model.validate_integer(vr, value, phase).map_err(|e| {
+                format!(
+                    "{} = {value} refused: {e}",
+                    self.lookup(vr).map_or("?", |v| v.name)
+                )
+            })?;
         }
         for (&vr, &value) in vrs.iter().zip(values) {
             self.model.set_integer(vr, value);

@@ -46,11 +46,12 @@ pub fn max_growth_rational(
 }
 
 /// The largest real part of the eigenvalues of `a`
-/// ([`bounded_eigenvalues`]: balanced, a bounded Schur iteration). If the
+/// ([`bounded_eigenvalues`] at patience 1: balanced, a bounded Schur
+/// iteration, then unbalanced; thousands of models per table). If the
 /// iteration does not converge the model is taken as unstable (+infinity):
 /// the table then errs on the side of flutter.
 pub fn largest_real_part(a: DMatrix<f64>) -> f64 {
-    bounded_eigenvalues(a).map_or(f64::INFINITY, |ev| {
+    bounded_eigenvalues(a, 1).map_or(f64::INFINITY, |ev| {
         ev.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max)
     })
 }

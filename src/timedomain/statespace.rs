@@ -113,10 +113,11 @@ impl StateSpace {
         self.a.nrows() == 0
     }
 
-    /// Eigenvalues `sigma + i omega`, 1/s ([`bounded_eigenvalues`]); None
-    /// if the Schur iteration does not converge.
+    /// Eigenvalues `sigma + i omega`, 1/s ([`bounded_eigenvalues`] with
+    /// `patience` 10: up to some seconds on 248 states where nothing
+    /// converges); None if the Schur iteration does not converge.
     pub fn eigenvalues(&self) -> Option<Vec<Complex64>> {
-        bounded_eigenvalues(self.a.clone())
+        bounded_eigenvalues(self.a.clone(), 10)
     }
 
     /// The exact discretization over a step h: `x(t + h) = Phi x(t)` with
@@ -491,26 +492,29 @@ pub fn max_growth(s: &Structure, fit: &RogerFit, semichord: f64, v: f64, rho: f6
 
 /// The eigenvalues of `a`: balanced (Parlett-Reinsch, a similarity by
 /// powers of two, so the eigenvalues are those of `a`), then a real Schur
-/// form with a bounded number of iterations, a second try at a looser
-/// tolerance, and the same two on `a` unbalanced (on the coarse model of
-/// `tests/fmu_timedomain.rs`, 152 states, the balanced form failed both
-/// tries at 2 of 33 speeds and `a` itself converged at once). None if `a`
-/// is not finite or no try converges. nalgebra's
+/// form with at most 100 `patience` n iterations, a second try at a looser
+/// tolerance with 400 `patience` n, and the same two on `a` unbalanced.
+/// None if `a` is not finite or no try converges. nalgebra's
 /// `complex_eigenvalues` iterates without bound and does not balance: on
 /// the full model at piston-theory points (decoupled lag states, widely
-/// spread roots) it hung.
-pub fn bounded_eigenvalues(mut a: DMatrix<f64>) -> Option<Vec<Complex64>> {
+/// spread roots) it hung. Its QR iteration stalls now and then on either
+/// form (on the coarse model of `tests/fmu_timedomain.rs`, 152 states, the
+/// balanced form failed both tries at patience 1 at 2 of 33 speeds where
+/// `a` itself converged in 5 ms; in `tests/modal_reduction.rs` both forms
+/// failed at patience 1 where the balanced one converged at 4000 n).
+pub fn bounded_eigenvalues(mut a: DMatrix<f64>, patience: usize) -> Option<Vec<Complex64>> {
     if a.iter().any(|v| !v.is_finite()) {
         return None;
     }
     let raw = a.clone();
     nalgebra::linalg::balancing::balance_parlett_reinsch(&mut a);
     let n = a.nrows().max(1);
+    let p = patience.max(1);
     let tries = [
-        (&a, f64::EPSILON, 100 * n),
-        (&a, 1e-13, 400 * n),
-        (&raw, f64::EPSILON, 100 * n),
-        (&raw, 1e-13, 400 * n),
+        (&a, f64::EPSILON, 100 * p * n),
+        (&a, 1e-13, 400 * p * n),
+        (&raw, f64::EPSILON, 100 * p * n),
+        (&raw, 1e-13, 400 * p * n),
     ];
     let schur = tries.into_iter().find_map(|(m, eps, iterations)| {
         nalgebra::linalg::Schur::try_new(m.clone(), eps, iterations)
