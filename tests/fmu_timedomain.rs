@@ -12,49 +12,20 @@
 
 mod common;
 
-use foldingwing::aero::MeshOptions;
+use common::coarse::{database, wing_options};
 use foldingwing::fmi::{Fmi2Model, InstantiateContext, LogCategory, VecLogger};
 use foldingwing::fmu_model::variables::vr;
 use foldingwing::fmu_model::FoldingWing;
 use foldingwing::model::params::Params;
 use foldingwing::structure::{WingOptions, WingStructure};
-use foldingwing::timedomain::database::{Database, DatabaseOptions};
+use foldingwing::timedomain::database::Database;
 use foldingwing::timedomain::outofplane::{OutOfPlaneModel, Schedule};
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 use std::f64::consts::PI;
-use std::sync::{Arc, OnceLock};
+use std::sync::Arc;
 
 const RHO: f64 = 1.224;
-
-fn wing_options() -> WingOptions {
-    WingOptions {
-        component_modes: 6,
-        ..WingOptions::default()
-    }
-}
-
-/// The coarse database (built once per test binary).
-fn database() -> Arc<Database> {
-    static DB: OnceLock<Arc<Database>> = OnceLock::new();
-    DB.get_or_init(|| {
-        let p = Params::default();
-        let o = DatabaseOptions {
-            theta1: vec![p.lock_theta1],
-            phi: vec![PI],
-            mach: vec![0.0],
-            mesh: MeshOptions {
-                strips: 6,
-                chordwise: 3,
-                ..MeshOptions::default()
-            },
-            wing: wing_options(),
-            ..DatabaseOptions::for_params(&p)
-        };
-        Arc::new(Database::build(&p, &o, &mut |_| {}).unwrap())
-    })
-    .clone()
-}
 
 fn model(p: &Params) -> Arc<OutOfPlaneModel> {
     let st = WingStructure::new(p, &wing_options()).unwrap();

@@ -14,7 +14,7 @@
 
 mod common;
 
-use foldingwing::aero::MeshOptions;
+use common::coarse::{database, mesh, wing_options};
 use foldingwing::flutter::wing::{analyse, WingFlutterOptions};
 use foldingwing::flutter::MachRule;
 use foldingwing::fmi::{Fmi2Model, InstantiateContext, VecLogger};
@@ -22,47 +22,13 @@ use foldingwing::fmu_model::variables::vr;
 use foldingwing::fmu_model::FoldingWing;
 use foldingwing::model::params::Params;
 use foldingwing::structure::{WingOptions, WingStructure};
-use foldingwing::timedomain::database::{Database, DatabaseOptions};
+use foldingwing::timedomain::database::Database;
 use foldingwing::timedomain::outofplane::{OutOfPlaneModel, Schedule};
 use num_complex::Complex64;
 use std::f64::consts::PI;
-use std::sync::{Arc, OnceLock};
+use std::sync::Arc;
 
 const RHO: f64 = 1.224;
-
-fn wing_options() -> WingOptions {
-    WingOptions {
-        component_modes: 6,
-        ..WingOptions::default()
-    }
-}
-
-fn mesh() -> MeshOptions {
-    MeshOptions {
-        strips: 6,
-        chordwise: 3,
-        ..MeshOptions::default()
-    }
-}
-
-/// The coarse database of `tests/fmu_timedomain.rs` (one grid point, the
-/// open wing at Mach 0).
-fn database() -> Arc<Database> {
-    static DB: OnceLock<Arc<Database>> = OnceLock::new();
-    DB.get_or_init(|| {
-        let p = Params::default();
-        let o = DatabaseOptions {
-            theta1: vec![p.lock_theta1],
-            phi: vec![PI],
-            mach: vec![0.0],
-            mesh: mesh(),
-            wing: wing_options(),
-            ..DatabaseOptions::for_params(&p)
-        };
-        Arc::new(Database::build(&p, &o, &mut |_| {}).unwrap())
-    })
-    .clone()
-}
 
 fn model(modes: usize) -> Arc<OutOfPlaneModel> {
     let st = WingStructure::new(&Params::default(), &wing_options()).unwrap();

@@ -144,3 +144,48 @@ pub fn aeroelastic_active(instance: &Instance) -> bool {
         .expect("aeroelastic.active")
         != 0.0
 }
+
+/// The coarse aeroelastic test model of `tests/fmu_timedomain.rs` and
+/// `tests/modal_reduction.rs`: 6 component modes per plate, a 6 x 3 box
+/// mesh, one database grid point (the open wing at Mach 0).
+pub mod coarse {
+    use foldingwing::aero::MeshOptions;
+    use foldingwing::model::params::Params;
+    use foldingwing::structure::WingOptions;
+    use foldingwing::timedomain::database::{Database, DatabaseOptions};
+    use std::f64::consts::PI;
+    use std::sync::{Arc, OnceLock};
+
+    pub fn wing_options() -> WingOptions {
+        WingOptions {
+            component_modes: 6,
+            ..WingOptions::default()
+        }
+    }
+
+    pub fn mesh() -> MeshOptions {
+        MeshOptions {
+            strips: 6,
+            chordwise: 3,
+            ..MeshOptions::default()
+        }
+    }
+
+    /// The coarse database (built once per test binary).
+    pub fn database() -> Arc<Database> {
+        static DB: OnceLock<Arc<Database>> = OnceLock::new();
+        DB.get_or_init(|| {
+            let p = Params::default();
+            let o = DatabaseOptions {
+                theta1: vec![p.lock_theta1],
+                phi: vec![PI],
+                mach: vec![0.0],
+                mesh: mesh(),
+                wing: wing_options(),
+                ..DatabaseOptions::for_params(&p)
+            };
+            Arc::new(Database::build(&p, &o, &mut |_| {}).unwrap())
+        })
+        .clone()
+    }
+}
