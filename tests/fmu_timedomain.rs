@@ -20,6 +20,7 @@ use foldingwing::model::params::Params;
 use foldingwing::structure::{WingOptions, WingStructure};
 use foldingwing::timedomain::database::Database;
 use foldingwing::timedomain::outofplane::{OutOfPlaneModel, Schedule};
+use foldingwing::timedomain::statespace::first_instability;
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -203,24 +204,11 @@ fn pulse_response(modes: i32) {
         density: RHO,
         sound_speed: 340.29,
     };
-    // The state-space flutter speed: scan, then bisect on sigma = 0.
+    // The state-space flutter speed: scan 100 to 1950 m/s by 50, then
+    // bisect on sigma = 0.
     let growth = |v: f64| critical(&mdl, &sch(v)).re;
-    let mut lo = 100.0;
-    let mut hi = lo;
-    while growth(hi) < 0.0 {
-        lo = hi;
-        hi += 50.0;
-        assert!(hi < 2000.0, "no flutter below 2000 m/s");
-    }
-    while hi - lo > 1e-6 * hi {
-        let mid = 0.5 * (lo + hi);
-        if growth(mid) > 0.0 {
-            hi = mid
-        } else {
-            lo = mid
-        }
-    }
-    let vf = 0.5 * (lo + hi);
+    let vf = first_instability(growth, 100.0, |i| 100.0 + 50.0 * i as f64, 37, 1e-6)
+        .expect("no flutter below 2000 m/s");
     let sf = critical(&mdl, &sch(vf));
     println!(
         "state space ({} states): flutter at {vf:.2} m/s, {:.2} Hz",

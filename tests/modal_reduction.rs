@@ -24,6 +24,7 @@ use foldingwing::model::params::Params;
 use foldingwing::structure::{WingOptions, WingStructure};
 use foldingwing::timedomain::database::Database;
 use foldingwing::timedomain::outofplane::{OutOfPlaneModel, Schedule};
+use foldingwing::timedomain::statespace::first_instability;
 use num_complex::Complex64;
 use std::f64::consts::PI;
 use std::sync::Arc;
@@ -273,22 +274,10 @@ fn on_the_shipped_database_the_reduced_flutter_speed_approaches_the_full_one_and
             density: RHO,
             sound_speed: v / mach,
         };
+        // Scan 200 to 3950 m/s by 50, then bisect on sigma = 0.
         let growth = |v: f64| critical(m, &sch(v)).re;
-        let (mut lo, mut hi) = (200.0, 200.0);
-        while growth(hi) < 0.0 {
-            lo = hi;
-            hi += 50.0;
-            assert!(hi < 4000.0, "no flutter below 4000 m/s");
-        }
-        while hi - lo > 1e-6 * hi {
-            let mid = 0.5 * (lo + hi);
-            if growth(mid) > 0.0 {
-                hi = mid
-            } else {
-                lo = mid
-            }
-        }
-        let vf = 0.5 * (lo + hi);
+        let vf = first_instability(growth, 200.0, |i| 200.0 + 50.0 * i as f64, 75, 1e-6)
+            .expect("no flutter below 4000 m/s");
         (vf, critical(m, &sch(vf)).im / (2.0 * PI))
     };
     let full = OutOfPlaneModel::new(wing.clone(), db.clone()).unwrap();
