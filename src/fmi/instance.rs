@@ -11,7 +11,7 @@ use std::collections::HashMap;
 
 use super::bindings::{fmi2Boolean, fmi2Status, fmi2Status as S};
 use super::logging::CallbackLogger;
-use super::model::{Fmi2Model, InstantiateContext, StepOutcome};
+use super::model::{Fmi2Model, InstantiateContext, ModelError, Phase, StepOutcome};
 use super::snapshot::{self, LayerState};
 use super::state::{legal, State, StateMask};
 use super::variable::{Causality, ValueType, Variability, Variable};
@@ -220,95 +220,105 @@ impl<M: Fmi2Model> Instance<M> {
         Ok(())
     }
 
-    /// As [`Self::set_real`]: every value checked against its range (table,
-    /// then model), then all applied, or none.
-    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), String> {
+    /// The one path of every typed setter: each value reference is checked
+    /// (type, causality and phase, then the table's check `in_table`:
+    /// finiteness and range), then every value by the model (`validate`),
+    /// and only then are all of them applied (`apply`), or none: a refused
+    /// value leaves the instance as it was. `show` prints a value in the
+    /// messages.
+    #[allow(clippy::too_many_arguments)]
+    fn set_checked<T: Copy>(
+        &mut self,
+        vrs: &[u32],
+        values: &[T],
+        value_type: ValueType,
+        in_table: impl Fn(&Variable, T) -> Result<(), String>,
+        validate: impl Fn(&M, u32, T, Phase) -> Result<(), ModelError>,
+        apply: impl Fn(&mut M, u32, T),
+        show: impl Fn(T) -> String,
+    ) -> Result<(), String> {
         Self::check_unique(vrs)?;
         let phase = self.state.phase();
         for (&vr, &value) in vrs.iter().zip(values) {
-            let v = self.variable(vr, ValueType::Integer)?;
+            let v = self.variable(vr, value_type)?;
             self.check_settable(v)?;
-            if !v.in_range(f64::from(value)) {
-                return Err(format!(
-                    "{} = {value} is outside its range {}",
-                    v.name,
-                    v.range_text()
-                ));
-            }
+            in_table(v, value)?;
         }
         for (&vr, &value) in vrs.iter().zip(values) {
-            self.model.validate_integer(vr, value, phase).map_err(|e| {
+            validate(&self.model, vr, value, phase).map_err(|e| {
                 format!(
-                    "{} = {value} refused: {e}",
-                    self.lookup(vr).map_or("?", |v| v.name)
+                    "{} = {} refused: {e}",
+                    self.lookup(vr).map_or("?", |v| v.name),
+                    show(value)
                 )
             })?;
         }
         for (&vr, &value) in vrs.iter().zip(values) {
-            self.model.set_integer(vr, value);
+            apply(&mut self.model, vr, value);
         }
         Ok(())
+    }
+
+    /// The variable's range check of a value, in the words of the setters.
+    fn in_range(v: &Variable, value: f64, shown: &dyn std::fmt::Display) -> Result<(), String> {
+        if v.in_range(value) {
+            Ok(())
+        } else {
+            Err(format!(
+                "{} = {shown} is outside its range {}",
+                v.name,
+                v.range_text()
+            ))
+        }
+    }
+
+    /// As [`Self::set_real`]: every value checked against its range (table,
+    /// then model), then all applied, or none.
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), String> {
+        self.set_checked(
+            vrs,
+            values,
+            ValueType::Integer,
+            |v, value| Self::in_range(v, f64::from(value), &value),
+            |m, vr, value, phase| m.validate_integer(vr, value, phase),
+            |m, vr, value| m.set_integer(vr, value),
+            |value| value.to_string(),
+        )
     }
 
     /// Checks every value (table, then model), then applies all of them, or
     /// none.
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), String> {
-        Self::check_unique(vrs)?;
-        let phase = self.state.phase();
-        for (&vr, &value) in vrs.iter().zip(values) {
-            let v = self.variable(vr, ValueType::Real)?;
-            self.check_settable(v)?;
-            if !value.is_finite() {
-                return Err(format!(
-                    "{} = {value} is not a finite number; its range is {}",
-                    v.name,
-                    v.range_text()
-                ));
-            }
-            if !v.in_range(value) {
-                return Err(format!(
-                    "{} = {value} is outside its range {}",
-                    v.name,
-                    v.range_text()
-                ));
-            }
-        }
-        for (&vr, &value) in vrs.iter().zip(values) {
-            self.model.validate_real(vr, value, phase).map_err(|e| {
-                format!(
-                    "{} = {value} refused: {e}",
-                    self.lookup(vr).map_or("?", |v| v.name)
-                )
-            })?;
-        }
-        for (&vr, &value) in vrs.iter().zip(values) {
-            self.model.set_real(vr, value);
-        }
-        Ok(())
+        self.set_checked(
+            vrs,
+            values,
+            ValueType::Real,
+            |v, value| {
+                if !value.is_finite() {
+                    return Err(format!(
+                        "{} = {value} is not a finite number; its range is {}",
+                        v.name,
+                        v.range_text()
+                    ));
+                }
+                Self::in_range(v, value, &value)
+            },
+            |m, vr, value, phase| m.validate_real(vr, value, phase),
+            |m, vr, value| m.set_real(vr, value),
+            |value| value.to_string(),
+        )
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[fmi2Boolean]) -> Result<(), String> {
-        Self::check_unique(vrs)?;
-        let phase = self.state.phase();
-        for &vr in vrs {
-            let v = self.variable(vr, ValueType::Boolean)?;
-            self.check_settable(v)?;
-        }
-        for (&vr, &value) in vrs.iter().zip(values) {
-            self.model
-                .validate_boolean(vr, value != 0, phase)
-                .map_err(|e| {
-                    format!(
-                        "{} = {} refused: {e}",
-                        self.lookup(vr).map_or("?", |v| v.name),
-                        value != 0
-                    )
-                })?;
-        }
-        for (&vr, &value) in vrs.iter().zip(values) {
-            self.model.set_boolean(vr, value != 0);
-        }
-        Ok(())
+        self.set_checked(
+            vrs,
+            values,
+            ValueType::Boolean,
+            |_, _| Ok(()),
+            |m, vr, value, phase| m.validate_boolean(vr, value != 0, phase),
+            |m, vr, value| m.set_boolean(vr, value != 0),
+            |value| (value != 0).to_string(),
+        )
     }
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), String> {
