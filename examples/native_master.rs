@@ -7,6 +7,7 @@
 //! target/debug/examples/native_master target/debug/libfoldingwing.so
 //! target/debug/examples/native_master build/FoldingWing.fmu 0.3
 //! target/debug/examples/native_master build/FoldingWing.fmu 0.3 0.1  # schedule tolerance
+//! target/debug/examples/native_master build/FoldingWing.fmu 0.9 0.03 10+4  # modal reduction
 //! ```
 //!
 //! It deploys the wing in flight (V = 250 m/s, rho = 1.1 kg/m3) to the stop
@@ -51,20 +52,36 @@ fn run_to(wing: &Instance, stop: f64) -> Result<(), Error> {
     Ok(())
 }
 
-/// `aeroelastic.schedule_tolerance`, when given (a coarser schedule
-/// recomputes the out-of-plane step's exponential less often: under
-/// valgrind each takes seconds).
-fn set_tolerance(wing: &Instance, tolerance: Option<f64>) -> Result<(), Error> {
-    if let Some(t) = tolerance {
+/// The out-of-plane model's settings of the command line.
+#[derive(Clone, Copy, Default)]
+struct Settings {
+    /// `aeroelastic.schedule_tolerance`, when given (a coarser schedule
+    /// recomputes the out-of-plane step's exponential less often: under
+    /// valgrind each takes seconds).
+    tolerance: Option<f64>,
+    /// `aeroelastic.modes` and `aeroelastic.folded_modes` (0: the full
+    /// model).
+    modes: (i32, i32),
+}
+
+fn apply_settings(wing: &Instance, settings: Settings) -> Result<(), Error> {
+    if let Some(t) = settings.tolerance {
         wing.set("aeroelastic.schedule_tolerance", t)?;
+    }
+    let (modes, folded) = settings.modes;
+    if modes != 0 {
+        wing.set("aeroelastic.modes", f64::from(modes))?;
+    }
+    if folded != 0 {
+        wing.set("aeroelastic.folded_modes", f64::from(folded))?;
     }
     Ok(())
 }
 
-fn simulate(fmu: &Fmu, stop: f64, tolerance: Option<f64>) -> Result<bool, Error> {
+fn simulate(fmu: &Fmu, stop: f64, settings: Settings) -> Result<bool, Error> {
     let mut good = true;
     let wing = fmu.instantiate("wing")?;
-    set_tolerance(&wing, tolerance)?;
+    apply_settings(&wing, settings)?;
     wing.set("V", 250.0)?;
     wing.set("rho", 1.1)?;
     wing.set("alpha", 0.02)?;
@@ -78,7 +95,7 @@ fn simulate(fmu: &Fmu, stop: f64, tolerance: Option<f64>) -> Result<bool, Error>
 
     // The same run from the serialized state, in another instance.
     let copy = fmu.instantiate("copy")?;
-    set_tolerance(&copy, tolerance)?;
+    apply_settings(&copy, settings)?;
     copy.initialize(0.0, Some(stop))?;
     let restored = copy.deserialize_state(&bytes)?;
     copy.set_state(&restored)?;
@@ -98,7 +115,7 @@ fn simulate(fmu: &Fmu, stop: f64, tolerance: Option<f64>) -> Result<bool, Error>
     wing.set_state(&state)?;
     wing.free_state(state)?;
     wing.reset()?;
-    set_tolerance(&wing, tolerance)?;
+    apply_settings(&wing, settings)?;
     wing.set("aero.enabled", 0.0)?;
     wing.initialize(0.0, None)?;
     run_to(&wing, stop)?;
@@ -156,6 +173,15 @@ fn main() -> ExitCode {
     let tolerance: Option<f64> = args
         .next()
         .map(|s| s.parse().expect("aeroelastic.schedule_tolerance"));
+    // `m` or `m+f`: aeroelastic.modes and aeroelastic.folded_modes.
+    let modes = args.next().map_or((0, 0), |s| {
+        let (m, f) = s.split_once('+').unwrap_or((&s, "0"));
+        (
+            m.parse().expect("aeroelastic.modes"),
+            f.parse().expect("aeroelastic.folded_modes"),
+        )
+    });
+    let settings = Settings { tolerance, modes };
     let fmu = match Fmu::load(&path) {
         Ok(fmu) => fmu,
         Err(e) => {
@@ -163,7 +189,7 @@ fn main() -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
-    match simulate(&fmu, stop, tolerance) {
+    match simulate(&fmu, stop, settings) {
         Ok(true) => ExitCode::SUCCESS,
         Ok(false) => ExitCode::FAILURE,
         Err(e) => {

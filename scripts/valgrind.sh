@@ -5,7 +5,7 @@
 #
 #   scripts/valgrind.sh                  # the debug build of libfoldingwing.so
 #   scripts/valgrind.sh build/FoldingWing.fmu 0.3
-#   scripts/valgrind.sh --aero [STOP] [TOLERANCE]
+#   scripts/valgrind.sh --aero [STOP] [TOLERANCE] [MODES]
 #
 # --aero: with the out-of-plane aeroelastic model on. An unzipped FMU is
 # laid out in build/valgrind-fmu from the release library (a debug build's
@@ -15,7 +15,10 @@
 # aeroelastic.schedule_tolerance = TOLERANCE (default 0.01, the FMU's before 0.03; each
 # exponential takes a second or more under valgrind, and at the coarsest,
 # 0.1, the run restored from an FMU state does not end where the first
-# does: native_master then fails).
+# does: native_master then fails). MODES (`m` or `m+f`) sets
+# aeroelastic.modes and aeroelastic.folded_modes (the modal reduction). A
+# STOP past about 0.75 s also covers the switch to the modal step (500
+# steps after the locks) and the held-input fast path after it.
 #
 # The report goes to the terminal and to build/valgrind.log.
 set -euo pipefail
@@ -29,6 +32,7 @@ mkdir -p build
 if [ "${1:-}" = "--aero" ]; then
     stop=${2:-0.3}
     tolerance=${3:-0.01}
+    modes=${4:-0}
     if [ ! -f build/resources/aero.db ]; then
         echo "build/resources/aero.db is missing: cargo run --release -- database --out build/resources/aero.db" >&2
         exit 2
@@ -40,7 +44,7 @@ if [ "${1:-}" = "--aero" ]; then
     cp modelDescription/modelDescription.xml "$fmu/"
     cp target/release/libfoldingwing.so "$fmu/binaries/linux64/FoldingWing.so"
     ln -s "$PWD/build/resources/aero.db" "$fmu/resources/aero.db"
-    master=(target/release/examples/native_master "$fmu" "$stop" "$tolerance")
+    master=(target/release/examples/native_master "$fmu" "$stop" "$tolerance" "$modes")
 else
     fmu=${1:-target/debug/libfoldingwing.so}
     stop=${2:-0.3}
