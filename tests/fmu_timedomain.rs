@@ -897,13 +897,24 @@ fn the_modal_step_is_corrected_as_the_dense_one() {
 /// `stored_state_mut`), on the shipped database.
 #[test]
 fn settled_modal_blocks_are_skipped_without_changing_a_bit() {
-    use foldingwing::structure::PlateId;
-    use foldingwing::timedomain::outofplane::{Forcing, OutOfPlane, MODAL_AFTER};
     // The shipped database's model at bench_fmu's deployed case (the
-    // coarse one's eigenvectors in air do not pass the modal gate).
-    let Some(m) = shipped_model().map(Arc::new) else {
+    // coarse one's eigenvectors in air do not pass the modal gate), full
+    // and reduced to 10 deployed + 4 folded modes (the recommended
+    // reduction: the same paths on its 112 states).
+    let Some(full) = shipped_model() else {
         return;
     };
+    let reduced =
+        OutOfPlaneModel::reduced_folded(full.structure.clone(), full.database.clone(), 10, 4)
+            .unwrap();
+    for m in [full, reduced] {
+        settled_blocks_skip_bit_for_bit(Arc::new(m));
+    }
+}
+
+fn settled_blocks_skip_bit_for_bit(m: Arc<OutOfPlaneModel>) {
+    use foldingwing::structure::PlateId;
+    use foldingwing::timedomain::outofplane::{Forcing, OutOfPlane, MODAL_AFTER};
     let p = Params::default();
     let s = Schedule {
         theta1: p.lock_theta1,
@@ -918,6 +929,7 @@ fn settled_modal_blocks_are_skipped_without_changing_a_bit() {
         ..Forcing::default()
     };
     let h = 1e-3;
+    let states = m.states();
     let mut a = OutOfPlane::new(m);
     a.apply_point_impulse(&s, PlateId::Outer, 0.1, 0.0, 0.01)
         .unwrap();
@@ -934,8 +946,8 @@ fn settled_modal_blocks_are_skipped_without_changing_a_bit() {
         assert_eq!(format!("{ya:?}"), format!("{yb:?}"), "step {i}");
         most = most.max(a.settled_blocks().0);
     }
-    assert!(a.is_modal());
+    assert!(a.is_modal(), "{states} states: the step did not turn modal");
     let (_, blocks) = a.settled_blocks();
-    println!("settled: up to {most} of {blocks} blocks");
+    println!("{states} states: settled up to {most} of {blocks} blocks");
     assert!(most > 0, "no block settled");
 }
