@@ -865,38 +865,106 @@ impl<'f> Harness<'f> {
         }
     }
 
+    /// fmi2Get/SetInteger on the table's Integer variables (fixed
+    /// parameters: `aeroelastic.modes`, `aeroelastic.folded_modes`) or on
+    /// any value reference, and fmi2Get/SetString (this FMU has no String
+    /// variables: refused unless empty).
     fn integer_and_string(&mut self, input: &mut Input, k: usize) {
         let n = usize::from(input.u8() % 3);
-        let vrs: Vec<u32> = (0..n).map(|_| input.u32() % 300).collect();
+        let integers: Vec<&Variable> = variables()
+            .iter()
+            .filter(|v| v.value_type == ValueType::Integer)
+            .collect();
+        let vrs: Vec<u32> = (0..n)
+            .map(|_| {
+                let r = input.u32();
+                if r % 4 != 0 && !integers.is_empty() {
+                    integers[(r / 4) as usize % integers.len()].value_reference
+                } else {
+                    r % 300
+                }
+            })
+            .collect();
         let which = input.u8() % 4;
-        let rule = if which < 2 {
-            allowed::get
-        } else {
-            allowed::set
+        let ints: Vec<i32> = (0..n)
+            .map(|i| match input.u8() % 6 {
+                0 => input.u32() as i32,
+                1 => -1,
+                2 => i32::MAX,
+                // Mostly inside the variable's range.
+                _ => variable(vrs[i]).map_or(0, |v| {
+                    let (lo, hi) = (v.min.max(-1e6) as i64, v.max.min(1e6) as i64);
+                    (lo + i64::from(input.u16()) % (hi - lo + 1).max(1)) as i32
+                }),
+            })
+            .collect();
+        let state = self.state_of(k);
+        let integer = |vr: u32| variable(vr).filter(|v| v.value_type == ValueType::Integer);
+        let mut sorted = vrs.clone();
+        sorted.sort_unstable();
+        let repeated = sorted.windows(2).any(|w| w[0] == w[1]);
+        let (rule, refused): (fn(State) -> bool, bool) = match which {
+            0 => (allowed::get, vrs.iter().any(|&vr| integer(vr).is_none())),
+            2 => (
+                allowed::set,
+                repeated
+                    || vrs.iter().zip(&ints).any(|(&vr, &x)| match integer(vr) {
+                        Some(v) => {
+                            let fixed = v.causality == Causality::Parameter
+                                && v.variability == Variability::Fixed;
+                            let settable = state.is_none_or(|s| {
+                                if fixed {
+                                    allowed::set_fixed(s)
+                                } else {
+                                    allowed::set(s)
+                                }
+                            });
+                            !(settable && f64::from(x) >= v.min && f64::from(x) <= v.max)
+                        }
+                        None => true,
+                    }),
+            ),
+            1 => (allowed::get, n > 0),
+            _ => (allowed::set, n > 0),
         };
-        // This FMU has no Integer or String variables.
         let expect = self.legal(
             k,
             rule,
-            if n == 0 {
-                Expect::Success
-            } else {
+            if refused {
                 Expect::Error
+            } else {
+                Expect::Success
             },
         );
         let api = self.api;
-        let mut ints = vec![0; n];
+        let mut got = vec![i32::MIN; n];
         let mut strings: Vec<fmi2String> = vec![ptr::null(); n];
         let text = c"text";
         let inputs: Vec<fmi2String> = vec![text.as_ptr(); n];
-        self.check(k, "fmi2Get/SetInteger/String", expect, false, |c| unsafe {
+        let what = [
+            "fmi2GetInteger",
+            "fmi2GetString",
+            "fmi2SetInteger",
+            "fmi2SetString",
+        ][usize::from(which)];
+        let status = self.check(k, what, expect, false, |c| unsafe {
             match which {
-                0 => (api.get_integer)(c, vrs.as_ptr(), n, ints.as_mut_ptr()),
+                0 => (api.get_integer)(c, vrs.as_ptr(), n, got.as_mut_ptr()),
                 1 => (api.get_string)(c, vrs.as_ptr(), n, strings.as_mut_ptr()),
                 2 => (api.set_integer)(c, vrs.as_ptr(), n, ints.as_ptr()),
                 _ => (api.set_string)(c, vrs.as_ptr(), n, inputs.as_ptr()),
             }
         });
+        if which == 0 && status == Status::Ok {
+            for (&vr, &x) in vrs.iter().zip(&got) {
+                let v = integer(vr).expect("accepted");
+                assert!(
+                    f64::from(x) >= v.min && f64::from(x) <= v.max,
+                    "fmi2GetInteger: {} = {x} outside its range",
+                    v.name
+                );
+            }
+        }
     }
 
     /// The FMU's time, when it can be asked.
