@@ -175,6 +175,8 @@ pub struct FoldingWing {
     modes: u32,
     /// `aeroelastic.folded_modes`: the folded wing's modes added.
     folded_modes: u32,
+    /// `aeroelastic.deployment_order`: 2 or 4.
+    deployment_order: u8,
     given: Option<Given>,
     /// The out-of-plane motion, when the aeroelastic model runs.
     out_of_plane: Option<OutOfPlane>,
@@ -199,8 +201,8 @@ const STATE_MAGIC: &[u8; 4] = b"FWMS";
 /// 2: the out-of-plane parameters, the aeroelastic request and the
 /// out-of-plane states; 3: with the count of exact repeats of the cached
 /// step (which decides whether the stored states are modal coordinates);
-/// 4: with `aeroelastic.modes`.
-const STATE_VERSION: u16 = 4;
+/// 4: with `aeroelastic.modes`; 5: with `aeroelastic.deployment_order`.
+const STATE_VERSION: u16 = 5;
 
 /// Models built in this process, by the database's hash and
 /// `aeroelastic.modes`: an FMU reset per case of a sweep builds the
@@ -260,6 +262,7 @@ impl FoldingWing {
             schedule_tolerance: variables::SCHEDULE_TOLERANCE,
             modes: 0,
             folded_modes: 0,
+            deployment_order: variables::DEPLOYMENT_ORDER as u8,
             given: None,
             out_of_plane: None,
             transonic: false,
@@ -833,6 +836,15 @@ impl Fmi2Model for FoldingWing {
         }
     }
 
+    fn validate_integer(&self, r: u32, value: i32, _phase: Phase) -> Result<(), ModelError> {
+        if r == vr::DEPLOYMENT_ORDER && value != 2 && value != 4 {
+            return Err(ModelError::new(format!(
+                "aeroelastic.deployment_order = {value} is neither 2 nor 4 (its range: 2 or 4)"
+            )));
+        }
+        Ok(())
+    }
+
     fn validate_real(&self, r: u32, value: f64, _phase: Phase) -> Result<(), ModelError> {
         if r == vr::IMPULSE && value < self.inputs.impulse {
             return Err(ModelError::new(format!(
@@ -880,6 +892,7 @@ impl Fmi2Model for FoldingWing {
         match r {
             vr::AEROELASTIC_MODES => self.modes as i32,
             vr::AEROELASTIC_FOLDED_MODES => self.folded_modes as i32,
+            vr::DEPLOYMENT_ORDER => i32::from(self.deployment_order),
             _ => 0,
         }
     }
@@ -893,6 +906,9 @@ impl Fmi2Model for FoldingWing {
         } else if r == vr::AEROELASTIC_FOLDED_MODES {
             self.folded_modes = value.max(0) as u32;
             self.drop_early_model();
+        } else if r == vr::DEPLOYMENT_ORDER {
+            // (2 to 4 checked by the table, 3 by validate_integer.)
+            self.deployment_order = value.clamp(2, 4) as u8;
         }
     }
 
@@ -931,6 +947,8 @@ impl Fmi2Model for FoldingWing {
             self.applied_impulse = self.inputs.impulse;
         }
         let env = self.inputs.environment();
+        // (The start of the step, for the configuration inside it.)
+        let start = self.deployment.state.clone();
         if let Err(why) = self
             .deployment
             .advance(current_time + step_size, &env, &mut events)
@@ -952,6 +970,35 @@ impl Fmi2Model for FoldingWing {
         };
         let forcing = self.forcing(mid(before.1.x, s.qd.x), mid(before.1.y, s.qd.y));
         let at_rest = before.0 == s.q;
+        // With order 4 a moving configuration is taken at the step's two
+        // Gauss points, from the deployment itself advanced there again
+        // from the step's start (the same DOPRI5 core and events: a lock
+        // impact inside the step is where it happens, the rates jump
+        // there).
+        let gauss = if !at_rest && self.deployment_order == 4 && self.out_of_plane.is_some() {
+            let mut inner = Deployment {
+                params: self.deployment.params.clone(),
+                state: start,
+                tolerance: self.deployment.tolerance,
+            };
+            let mut scratch = Vec::new();
+            let mut at = |c: f64| -> Option<(Schedule, Forcing)> {
+                inner
+                    .advance(current_time + c * step_size, &env, &mut scratch)
+                    .ok()?;
+                let st = &inner.state;
+                let schedule = Schedule {
+                    theta1: st.q.x,
+                    phi: st.q.y,
+                    ..self.schedule_now()
+                };
+                Some((schedule, self.forcing(st.qd.x, st.qd.y)))
+            };
+            let c = 3f64.sqrt() / 6.0;
+            at(0.5 - c).zip(at(0.5 + c))
+        } else {
+            None
+        };
         // (Stepped in place: the instance's out-of-plane part is large.)
         if let Some(oop) = &mut self.out_of_plane {
             // A wing at rest over the step (on its locks, say) is in its
@@ -966,7 +1013,13 @@ impl Fmi2Model for FoldingWing {
                     }
                 }
             }
-            if let Err(why) = oop.advance(step_size, &schedule, &forcing) {
+            let stepped = match &gauss {
+                Some(((s1, f1), (s2, f2))) => {
+                    oop.advance_moving(step_size, [(s1, f1), (s2, f2)], (&schedule, &forcing))
+                }
+                None => oop.advance(step_size, &schedule, &forcing),
+            };
+            if let Err(why) = stepped {
                 (self.deployment.state, self.applied_impulse) = saved;
                 return Err(ModelError::new(format!(
                     "doStep from t = {current_time} s by {step_size} s failed in the out-of-plane model: {why}; the state is that at t = {current_time} s"
@@ -1022,6 +1075,7 @@ impl Fmi2Model for FoldingWing {
         out.extend_from_slice(&self.schedule_tolerance.to_le_bytes());
         out.extend_from_slice(&self.modes.to_le_bytes());
         out.extend_from_slice(&self.folded_modes.to_le_bytes());
+        out.push(self.deployment_order);
         // (A model built early for the outputs is no state: at rest, and
         // built again from the parameters when they are read.)
         match self.out_of_plane.as_ref().filter(|_| !self.early) {
@@ -1121,6 +1175,10 @@ impl Fmi2Model for FoldingWing {
         }
         restored.modes = u32::from_le_bytes(r.take::<4>().ok_or_else(|| bad("truncated"))?);
         restored.folded_modes = u32::from_le_bytes(r.take::<4>().ok_or_else(|| bad("truncated"))?);
+        restored.deployment_order = match r.take::<1>().ok_or_else(|| bad("truncated"))? {
+            [o @ (2 | 4)] => o,
+            _ => return Err(bad("values out of range")),
+        };
         if restored.modes > variables::MAX_MODES as u32
             || restored.folded_modes > variables::MAX_MODES as u32
         {

@@ -1405,6 +1405,71 @@ impl OutOfPlane {
         Ok(())
     }
 
+    /// Advance by `h` > 0 while the configuration moves within the step:
+    /// `gauss` are the schedules and forcings at the step's two Gauss
+    /// points t + (1/2 -+ sqrt(3)/6) h (the inputs held, the configuration
+    /// and its rates those of the deployment there). Where their matrices
+    /// differ, the fourth-order commutator-free Magnus step (Blanes & Moan,
+    /// Appl. Numer. Math. 56, 2006; Blanes, Casas, Oteo & Ros, Phys. Rep.
+    /// 470, 2009, sec. 5) of the augmented system
+    /// (x, 1)' = [[A(t), B(t) g(t)], [0, 0]] (x, 1), so that the forcing's
+    /// variation is integrated with the matrices': with M_i that matrix at
+    /// the Gauss points, a1 = 1/4 + sqrt(3)/6, a2 = 1/4 - sqrt(3)/6,
+    /// `(x, 1) <- exp(h (a2 M_1 + a1 M_2)) exp(h (a1 M_1 + a2 M_2)) (x, 1)`:
+    /// two exponentials of (states + 1) square. The product's logarithm is
+    /// the two-point Gauss Magnus expansion,
+    /// `h/2 (M_1 + M_2) + sqrt(3) h^2 / 12 [M_2, M_1]` to O(h^5); that
+    /// single exponential (Iserles & Norsett 1999) is not usable here: the
+    /// series converges for h ||A|| < pi, and at 1 ms h ||A|| is some 500
+    /// (the 73 kHz structural mode): its commutator gave the stiff modes
+    /// real parts of hundreds per step, the state overflowed within the
+    /// deployment. Each factor here is the exponential of a matrix of the
+    /// model at a configuration near the Gauss points (a2 < 0: 4 % beyond
+    /// them), bounded as the frozen step is. The step is computed afresh
+    /// (no discretization is cached: the next step's schedule is another)
+    /// and the state is left as x. Where the two schedules share their
+    /// matrices (the stowed wing below the database's first theta1, where
+    /// only theta1 moves), the step is [`Self::advance`] at `mid` (the
+    /// schedule and forcing frozen at the middle of the step, as with
+    /// order 2).
+    pub fn advance_moving(
+        &mut self,
+        h: f64,
+        gauss: [(&Schedule, &Forcing); 2],
+        mid: (&Schedule, &Forcing),
+    ) -> Result<(), String> {
+        let db = &self.model.database;
+        let [(s1, f1), (s2, f2)] = gauss;
+        if s1.serves(s2, db, 0.0, true) {
+            return self.advance(h, mid.0, mid.1);
+        }
+        let gauss_point = |s: &Schedule, f: &Forcing| -> Result<_, String> {
+            let (ss, _) = self.model.state_space(s)?;
+            let f_alpha = db.extras(s.theta1, s.phi, s.mach()).f_alpha;
+            let b = &ss.b * self.forces_with(s, f, &f_alpha);
+            Ok((ss.a, b))
+        };
+        let (a1, b1) = gauss_point(s1, f1)?;
+        let (a2, b2) = gauss_point(s2, f2)?;
+        let (w1, w2) = (0.25 + 3f64.sqrt() / 6.0, 0.25 - 3f64.sqrt() / 6.0);
+        let mut x = self.x();
+        for (c1, c2) in [(w1, w2), (w2, w1)] {
+            let a = &a1 * (c1 * h) + &a2 * (c2 * h);
+            let b = &b1 * (c1 * h) + &b2 * (c2 * h);
+            x = augmented_exp_times(a, &b, &x);
+        }
+        if !x.iter().all(|v| v.is_finite()) {
+            return Err("the out-of-plane state is no longer finite".into());
+        }
+        self.state = x;
+        self.step = None;
+        self.generation.0 += 1;
+        self.recomputed += 1;
+        self.work.gamma_valid = false;
+        self.unsettle();
+        Ok(())
+    }
+
     /// The discretization at (h, s): with `modal`, modal when A has a
     /// well-conditioned eigenbasis ([`MAX_MODAL_CONDITION`]), with V^-1 (to
     /// take a state into it), else dense. A function of its arguments
@@ -1977,6 +2042,25 @@ fn dense_discretization(ss: &StateSpace, h: f64) -> (DMatrix<f64>, DMatrix<f64>)
         e.view((0, 0), (ns, ns)).into_owned(),
         e.view((0, ns), (ns, n)).into_owned() * scale,
     )
+}
+
+/// `Phi x + c` with `[[Phi, c], [0, 1]] = exp([[a, b], [0, 0]])` (the
+/// exact step of x' = a x + b over a unit time), balanced, the column b
+/// scaled as in [`dense_discretization`].
+fn augmented_exp_times(a: DMatrix<f64>, b: &DVector<f64>, x: &DVector<f64>) -> DVector<f64> {
+    let ns = a.nrows();
+    let norm1 = a
+        .column_iter()
+        .map(|c| c.iter().map(|v| v.abs()).sum::<f64>())
+        .fold(0.0, f64::max);
+    let scale = (b.iter().map(|v| v.abs()).sum::<f64>() / norm1.max(1.0)).max(f64::MIN_POSITIVE);
+    let mut aug = DMatrix::zeros(ns + 1, ns + 1);
+    aug.view_mut((0, 0), (ns, ns)).copy_from(&a);
+    aug.view_mut((0, ns), (ns, 1)).copy_from(&(b / scale));
+    let e = balanced_exp(aug);
+    let mut next = e.view((0, ns), (ns, 1)).column(0) * scale;
+    next.gemv(1.0, &e.view((0, 0), (ns, ns)), x, 1.0);
+    next
 }
 
 /// exp(X) through the balancing similarity ([`balance`]):
