@@ -27,6 +27,12 @@
 //! tolerances instead of 0 and the default (in-process: the first of
 //! them instead of 0).
 //!
+//! `FOLDWING_BENCH_SCHEMES=0,1,2` runs the timed cases with those
+//! `aeroelastic.deployment_step` (default: the FMU's, not set);
+//! `FOLDWING_BENCH_REFERENCE_STEP=2e-5` and
+//! `FOLDWING_BENCH_REFERENCE_SCHEME=2` set the reference's step and scheme
+//! (default 0.1 ms and the FMU's).
+//!
 //! `FOLDWING_BENCH_MODES=0,8,10,12,10+4` runs the aeroelastic cases with
 //! those `aeroelastic.modes` (the modal reduction; `m+f`: with
 //! `aeroelastic.folded_modes` f; default 0 alone). In the FMU
@@ -102,6 +108,16 @@ thread_local! {
     /// The (`aeroelastic.modes`, `aeroelastic.folded_modes`) the FMU
     /// instances of [`instance`] get.
     static MODES: std::cell::Cell<(i32, i32)> = const { std::cell::Cell::new((0, 0)) };
+    /// The `aeroelastic.deployment_step` they get (None: the FMU's default,
+    /// not set, so that an FMU without the variable runs too).
+    static SCHEME: std::cell::Cell<Option<i32>> = const { std::cell::Cell::new(None) };
+}
+
+/// A comma-separated list of integers from the environment variable.
+fn env_list(name: &str) -> Option<Vec<i32>> {
+    std::env::var(name)
+        .ok()
+        .map(|v| v.split(',').filter_map(|t| t.trim().parse().ok()).collect())
 }
 
 fn instance<'a>(
@@ -118,6 +134,9 @@ fn instance<'a>(
     }
     if folded != 0 {
         w.set("aeroelastic.folded_modes", f64::from(folded))?;
+    }
+    if let Some(scheme) = SCHEME.with(|s| s.get()) {
+        w.set("aeroelastic.deployment_step", f64::from(scheme))?;
     }
     w.set("V", 250.0)?;
     w.set("rho", 1.1)?;
@@ -490,9 +509,19 @@ fn main() -> Result<(), Error> {
         // The machine is shared: the baseline is the faster of two runs,
         // one before and one after the aeroelastic ones.
         let (mut base, _) = run(&fmu, case, false, 0.0, H, span, false)?;
-        // The reference: exact schedule, 0.1 ms steps, dense.
+        // The reference: exact schedule, 0.1 ms steps (or
+        // FOLDWING_BENCH_REFERENCE_STEP s), dense, with
+        // `aeroelastic.deployment_step` FOLDWING_BENCH_REFERENCE_SCHEME (else
+        // the FMU's default).
         let reference_span = span.min(0.2);
-        let (_, fine) = run(&fmu, case, true, 0.0, H / 10.0, reference_span, true)?;
+        let h_ref: f64 = std::env::var("FOLDWING_BENCH_REFERENCE_STEP")
+            .ok()
+            .and_then(|v| v.trim().parse().ok())
+            .unwrap_or(H / 10.0);
+        SCHEME.with(|s| {
+            s.set(env_list("FOLDWING_BENCH_REFERENCE_SCHEME").and_then(|v| v.first().copied()))
+        });
+        let (_, fine) = run(&fmu, case, true, 0.0, h_ref, reference_span, true)?;
         let mut rows = Vec::new();
         // FOLDWING_BENCH_TOLERANCES=0.01,0.03 (comma-separated) runs those
         // schedule tolerances instead of 0 and the default.
@@ -500,22 +529,34 @@ fn main() -> Result<(), Error> {
             .ok()
             .map(|v| v.split(',').filter_map(|t| t.trim().parse().ok()).collect())
             .unwrap_or_else(|| vec![0.0, default_tol]);
+        // FOLDWING_BENCH_SCHEMES=0,1,2: those `aeroelastic.deployment_step`
+        // (default: the FMU's, not set).
+        let schemes: Vec<Option<i32>> = env_list("FOLDWING_BENCH_SCHEMES")
+            .map_or_else(|| vec![None], |v| v.into_iter().map(Some).collect());
         for modes in bench_modes() {
             MODES.with(|m| m.set(modes));
-            for &tol in &tolerances {
-                if case == Case::Constant && tol != 0.0 {
-                    continue;
+            for &scheme in &schemes {
+                SCHEME.with(|s| s.set(scheme));
+                for &tol in &tolerances {
+                    if case == Case::Constant && tol != 0.0 {
+                        continue;
+                    }
+                    let (wall, samples) = run(&fmu, case, true, tol, H, span, false)?;
+                    let n = fine.len();
+                    let err: Vec<String> = rel_errors(&samples[..n], &fine)
+                        .iter()
+                        .map(|e| format!("{e:.1e}"))
+                        .collect();
+                    let label = match scheme {
+                        Some(k) => format!("{}+{}, deployment_step {k}", modes.0, modes.1),
+                        None => format!("{}+{}", modes.0, modes.1),
+                    };
+                    rows.push((label, tol, wall, err));
                 }
-                let (wall, samples) = run(&fmu, case, true, tol, H, span, false)?;
-                let n = fine.len();
-                let err: Vec<String> = rel_errors(&samples[..n], &fine)
-                    .iter()
-                    .map(|e| format!("{e:.1e}"))
-                    .collect();
-                rows.push((format!("{}+{}", modes.0, modes.1), tol, wall, err));
             }
         }
         MODES.with(|m| m.set((0, 0)));
+        SCHEME.with(|s| s.set(None));
         let again = run(&fmu, case, false, 0.0, H, span, false)?.0;
         base = Times {
             wall: base.wall.min(again.wall),

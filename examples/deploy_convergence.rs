@@ -39,7 +39,7 @@ fn run(mdl: &Arc<OutOfPlaneModel>, modes: (i32, i32), h: f64, order: i32) -> (Ve
     m = m.with_model(mdl.clone());
     m.set_integer(vr::AEROELASTIC_MODES, modes.0);
     m.set_integer(vr::AEROELASTIC_FOLDED_MODES, modes.1);
-    m.set_integer(vr::DEPLOYMENT_ORDER, order);
+    m.set_integer(vr::DEPLOYMENT_STEP, order);
     m.set_real(vr::V, 250.0);
     m.set_real(vr::RHO, 1.1);
     m.set_real(vr::ALPHA, 0.02);

@@ -175,8 +175,8 @@ pub struct FoldingWing {
     modes: u32,
     /// `aeroelastic.folded_modes`: the folded wing's modes added.
     folded_modes: u32,
-    /// `aeroelastic.deployment_order`: 2 or 4.
-    deployment_order: u8,
+    /// `aeroelastic.deployment_step`: 0, 1 or 2.
+    deployment_step: u8,
     given: Option<Given>,
     /// The out-of-plane motion, when the aeroelastic model runs.
     out_of_plane: Option<OutOfPlane>,
@@ -201,7 +201,7 @@ const STATE_MAGIC: &[u8; 4] = b"FWMS";
 /// 2: the out-of-plane parameters, the aeroelastic request and the
 /// out-of-plane states; 3: with the count of exact repeats of the cached
 /// step (which decides whether the stored states are modal coordinates);
-/// 4: with `aeroelastic.modes`; 5: with `aeroelastic.deployment_order`.
+/// 4: with `aeroelastic.modes`; 5: with `aeroelastic.deployment_step`.
 const STATE_VERSION: u16 = 5;
 
 /// Models built in this process, by the database's hash and
@@ -262,7 +262,7 @@ impl FoldingWing {
             schedule_tolerance: variables::SCHEDULE_TOLERANCE,
             modes: 0,
             folded_modes: 0,
-            deployment_order: variables::DEPLOYMENT_ORDER as u8,
+            deployment_step: variables::DEPLOYMENT_STEP as u8,
             given: None,
             out_of_plane: None,
             transonic: false,
@@ -836,15 +836,6 @@ impl Fmi2Model for FoldingWing {
         }
     }
 
-    fn validate_integer(&self, r: u32, value: i32, _phase: Phase) -> Result<(), ModelError> {
-        if r == vr::DEPLOYMENT_ORDER && value != 2 && value != 4 {
-            return Err(ModelError::new(format!(
-                "aeroelastic.deployment_order = {value} is neither 2 nor 4 (its range: 2 or 4)"
-            )));
-        }
-        Ok(())
-    }
-
     fn validate_real(&self, r: u32, value: f64, _phase: Phase) -> Result<(), ModelError> {
         if r == vr::IMPULSE && value < self.inputs.impulse {
             return Err(ModelError::new(format!(
@@ -892,7 +883,7 @@ impl Fmi2Model for FoldingWing {
         match r {
             vr::AEROELASTIC_MODES => self.modes as i32,
             vr::AEROELASTIC_FOLDED_MODES => self.folded_modes as i32,
-            vr::DEPLOYMENT_ORDER => i32::from(self.deployment_order),
+            vr::DEPLOYMENT_STEP => i32::from(self.deployment_step),
             _ => 0,
         }
     }
@@ -906,9 +897,9 @@ impl Fmi2Model for FoldingWing {
         } else if r == vr::AEROELASTIC_FOLDED_MODES {
             self.folded_modes = value.max(0) as u32;
             self.drop_early_model();
-        } else if r == vr::DEPLOYMENT_ORDER {
-            // (2 to 4 checked by the table, 3 by validate_integer.)
-            self.deployment_order = value.clamp(2, 4) as u8;
+        } else if r == vr::DEPLOYMENT_STEP {
+            // (The table's range, 0 to 2, is checked before.)
+            self.deployment_step = value.clamp(0, 2) as u8;
         }
     }
 
@@ -970,12 +961,20 @@ impl Fmi2Model for FoldingWing {
         };
         let forcing = self.forcing(mid(before.1.x, s.qd.x), mid(before.1.y, s.qd.y));
         let at_rest = before.0 == s.q;
+        let start_schedule = Schedule {
+            theta1: before.0.x,
+            phi: before.0.y,
+            ..self.schedule_now()
+        };
+        let start_forcing = self.forcing(start.qd.x, start.qd.y);
+        let end_schedule = self.schedule_now();
+        let end_forcing = self.forcing(s.qd.x, s.qd.y);
         // With order 4 a moving configuration is taken at the step's two
         // Gauss points, from the deployment itself advanced there again
         // from the step's start (the same DOPRI5 core and events: a lock
         // impact inside the step is where it happens, the rates jump
         // there).
-        let gauss = if !at_rest && self.deployment_order == 4 && self.out_of_plane.is_some() {
+        let gauss = if !at_rest && self.deployment_step == 2 && self.out_of_plane.is_some() {
             let mut inner = Deployment {
                 params: self.deployment.params.clone(),
                 state: start,
@@ -1017,6 +1016,12 @@ impl Fmi2Model for FoldingWing {
                 Some(((s1, f1), (s2, f2))) => {
                     oop.advance_moving(step_size, [(s1, f1), (s2, f2)], (&schedule, &forcing))
                 }
+                None if !at_rest && self.deployment_step == 1 => oop.advance_end(
+                    step_size,
+                    (&start_schedule, &start_forcing),
+                    (&end_schedule, &end_forcing),
+                    (&schedule, &forcing),
+                ),
                 None => oop.advance(step_size, &schedule, &forcing),
             };
             if let Err(why) = stepped {
@@ -1075,7 +1080,7 @@ impl Fmi2Model for FoldingWing {
         out.extend_from_slice(&self.schedule_tolerance.to_le_bytes());
         out.extend_from_slice(&self.modes.to_le_bytes());
         out.extend_from_slice(&self.folded_modes.to_le_bytes());
-        out.push(self.deployment_order);
+        out.push(self.deployment_step);
         // (A model built early for the outputs is no state: at rest, and
         // built again from the parameters when they are read.)
         match self.out_of_plane.as_ref().filter(|_| !self.early) {
@@ -1175,8 +1180,8 @@ impl Fmi2Model for FoldingWing {
         }
         restored.modes = u32::from_le_bytes(r.take::<4>().ok_or_else(|| bad("truncated"))?);
         restored.folded_modes = u32::from_le_bytes(r.take::<4>().ok_or_else(|| bad("truncated"))?);
-        restored.deployment_order = match r.take::<1>().ok_or_else(|| bad("truncated"))? {
-            [o @ (2 | 4)] => o,
+        restored.deployment_step = match r.take::<1>().ok_or_else(|| bad("truncated"))? {
+            [o @ 0..=2] => o,
             _ => return Err(bad("values out of range")),
         };
         if restored.modes > variables::MAX_MODES as u32

@@ -1451,13 +1451,7 @@ impl OutOfPlane {
         };
         let (a1, b1) = gauss_point(s1, f1)?;
         let (a2, b2) = gauss_point(s2, f2)?;
-        let (w1, w2) = (0.25 + 3f64.sqrt() / 6.0, 0.25 - 3f64.sqrt() / 6.0);
-        let mut x = self.x();
-        for (c1, c2) in [(w1, w2), (w2, w1)] {
-            let a = &a1 * (c1 * h) + &a2 * (c2 * h);
-            let b = &b1 * (c1 * h) + &b2 * (c2 * h);
-            x = augmented_exp_times(a, &b, &x);
-        }
+        let x = commutator_free_magnus4([(&a1, &b1), (&a2, &b2)], h, &self.x());
         if !x.iter().all(|v| v.is_finite()) {
             return Err("the out-of-plane state is no longer finite".into());
         }
@@ -1467,6 +1461,84 @@ impl OutOfPlane {
         self.recomputed += 1;
         self.work.gamma_valid = false;
         self.unsettle();
+        Ok(())
+    }
+
+    /// Advance by `h` while the configuration moves from `start` to `end`
+    /// (schedules and forcings at the step's ends): exponential time
+    /// differencing about the END's matrices A_e, x' = A_e x + r(s) with
+    /// r(s) = (A(s) - A_e) x(s) + B(s) g(s) interpolated linearly between
+    /// s = 0 and h (r(h) = B_e g_e does not depend on x(h): explicit),
+    /// `x <- Phi_e x + Gamma_e g_e + (Psi1 - Psi2) (r(0) - r(h))`, Psi1,
+    /// Psi2 of [`Correction`]. Stiff modes that settle within the step end
+    /// in the equilibrium of the end's matrices (where the outputs are
+    /// read), not of the middle's. Where the two ends share their matrices
+    /// (the stowed wing below the database's first theta1) or there is no
+    /// correction (V = 0), the step is [`Self::advance`] at `mid`.
+    pub fn advance_end(
+        &mut self,
+        h: f64,
+        start: (&Schedule, &Forcing),
+        end: (&Schedule, &Forcing),
+        mid: (&Schedule, &Forcing),
+    ) -> Result<(), String> {
+        let (se, fe) = end;
+        let (s0, f0) = start;
+        if s0.serves(se, &self.model.database, 0.0, true) || se.speed <= 0.0 {
+            return self.advance(h, mid.0, mid.1);
+        }
+        let reuse = self
+            .step
+            .as_ref()
+            .is_some_and(|st| st.schedule == *se && (st.h - h).abs() <= STEP_MATCH * h);
+        if !reuse {
+            let x = self.x();
+            let order = self.order;
+            self.order = 2;
+            let made = self.discretize(h, se, false);
+            self.order = order;
+            let (step, _) = made?;
+            self.state = x;
+            self.step = Some(Box::new(step));
+            self.generation.0 += 1;
+            self.recomputed += 1;
+            self.work.gamma_valid = false;
+            self.unsettle();
+        }
+        let st = self.step.as_deref().expect("just set");
+        let (Some(c), Map::Dense { transition, input }) = (st.correction.as_deref(), &st.map)
+        else {
+            // (A singular A_e, or a modal step at the same schedule.)
+            return self.advance(h, mid.0, mid.1);
+        };
+        let n = self.model.coordinates();
+        let nl = c.accel.lag.len();
+        let w = &mut self.work;
+        w.prepare(&self.model, s0)?;
+        let a0 = w.accel.as_ref().expect("prepared");
+        let x = &self.state;
+        let n0 = self.model.coordinates();
+        let (mut g0, mut ge) = (DVector::zeros(n0), DVector::zeros(n0));
+        forces_into(&self.model, s0, f0, &a0.f_alpha, &mut g0);
+        forces_into(&self.model, se, fe, &st.f_alpha, &mut ge);
+        a0.apply(x, Some(&g0), &mut w.qa);
+        w.dx.rows_mut(0, n).copy_from(&w.qa);
+        c.accel.apply(x, Some(&ge), &mut w.qa);
+        w.dx.rows_mut(0, n).axpy(-1.0, &w.qa, 1.0);
+        for j in 0..nl {
+            w.dx[n + j] = (a0.lag[j] - c.accel.lag[j]) * x[2 * n + j];
+        }
+        w.next.gemv(1.0, transition, x, 0.0);
+        w.next.gemv(1.0, input, &ge, 1.0);
+        w.next.gemv(1.0, &c.psi1, &w.dx, 1.0);
+        if let Some(psi2) = &c.psi2 {
+            w.next.gemv(-1.0, psi2, &w.dx, 1.0);
+        }
+        if !w.next.iter().all(|v| v.is_finite()) {
+            return Err("the out-of-plane state is no longer finite".into());
+        }
+        std::mem::swap(&mut self.state, &mut self.work.next);
+        self.work.gamma_valid = false;
         Ok(())
     }
 
@@ -2042,6 +2114,32 @@ fn dense_discretization(ss: &StateSpace, h: f64) -> (DMatrix<f64>, DMatrix<f64>)
         e.view((0, 0), (ns, ns)).into_owned(),
         e.view((0, ns), (ns, n)).into_owned() * scale,
     )
+}
+
+/// One step of x' = A(t) x + b(t) by the fourth-order commutator-free
+/// Magnus method ([`OutOfPlane::advance_moving`]) from (A, b) at the two
+/// Gauss points t + (1/2 -+ sqrt(3)/6) h:
+/// `x <- exp(h (a2 M_1 + a1 M_2)) exp(h (a1 M_1 + a2 M_2)) (x, 1)`.
+pub fn commutator_free_magnus4(
+    gauss: [(&DMatrix<f64>, &DVector<f64>); 2],
+    h: f64,
+    x: &DVector<f64>,
+) -> DVector<f64> {
+    let [(a1, b1), (a2, b2)] = gauss;
+    let (w1, w2) = (0.25 + 3f64.sqrt() / 6.0, 0.25 - 3f64.sqrt() / 6.0);
+    let mut x = x.clone();
+    for (c1, c2) in [(w1, w2), (w2, w1)] {
+        let a = a1 * (c1 * h) + a2 * (c2 * h);
+        let b = b1 * (c1 * h) + b2 * (c2 * h);
+        x = augmented_exp_times(a, &b, &x);
+    }
+    x
+}
+
+/// The exact step of x' = A x + b (A, b constant) over `h`, as
+/// [`augmented_exp_times`] of (A h, b h): the frozen step of one schedule.
+pub fn frozen_step(a: &DMatrix<f64>, b: &DVector<f64>, h: f64, x: &DVector<f64>) -> DVector<f64> {
+    augmented_exp_times(a * h, &(b * h), x)
 }
 
 /// `Phi x + c` with `[[Phi, c], [0, 1]] = exp([[a, b], [0, 0]])` (the

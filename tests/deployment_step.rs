@@ -1,0 +1,261 @@
+//! The out-of-plane step while the configuration moves within it
+//! (`aeroelastic.deployment_step`), against an independent reference: the
+//! same coarse model (tests/common `coarse`: 19 coordinates, 152 states)
+//! integrated by the classical Runge-Kutta method at 1 us steps, the
+//! matrices and forces assembled afresh at every stage's configuration.
+//! The fold angle follows a prescribed smooth path (phi = phi0 + 6 t +
+//! 200 t^2, theta1 at its lock), in air at 200 m/s with a held incidence
+//! and the missile turning (so that the forcing depends on the
+//! configuration and its rates too); from rest, 20 ms.
+//!
+//! - a linear time-varying system with a closed-form solution, A(t) =
+//!   exp(J t) A0 exp(-J t), b(t) = exp(J t) b0 (x = exp(J t) y with
+//!   y' = (A0 - J) y + b0; A(t) at two times do not commute): the
+//!   commutator-free Magnus step converges as h^4 (error ratio about 16
+//!   per halving), the step frozen at the middle as h^2 (about 4).
+//! - on the coarse model, whose stiff modes (the root and pin springs)
+//!   settle within a step: the exponential time differencing about the
+//!   end (`advance_end`, the default `aeroelastic.deployment_step` 1)
+//!   converges (error ratio about 3 per halving) and is the closest at
+//!   every step size; the step frozen at the middle (`advance`, 0) and the
+//!   Magnus step (`advance_moving`, 2) stall near 1e-3 of the deflection
+//!   (their stiff modes end in equilibrium with the middle's matrices, or
+//!   those near 0.83 h, not the end's: first order there).
+//! - the deployment through the model trait, at 1 ms steps, stays within
+//!   the error the step sizes above give of its 0.25 ms run.
+
+mod common;
+
+use common::coarse::{database, wing_options};
+use foldingwing::fmi::{Fmi2Model, InstantiateContext, VecLogger};
+use foldingwing::fmu_model::variables::vr;
+use foldingwing::fmu_model::FoldingWing;
+use foldingwing::model::params::Params;
+use foldingwing::structure::WingStructure;
+use foldingwing::timedomain::outofplane::{
+    commutator_free_magnus4, frozen_step, Forcing, OutOfPlane, OutOfPlaneModel, Schedule,
+};
+use nalgebra::{DMatrix, DVector};
+use std::sync::Arc;
+
+const SPAN: f64 = 0.02;
+
+fn model() -> Arc<OutOfPlaneModel> {
+    let st = WingStructure::new(&Params::default(), &wing_options()).unwrap();
+    Arc::new(OutOfPlaneModel::new(st, database()).unwrap())
+}
+
+/// The schedule and forcing at time t of the prescribed path.
+fn at(t: f64) -> (Schedule, Forcing) {
+    let p = Params::default();
+    let phi0 = p.lock_phi - 0.3;
+    let s = Schedule {
+        theta1: p.lock_theta1,
+        phi: phi0 + 6.0 * t + 200.0 * t * t,
+        speed: 200.0,
+        density: 1.1,
+        sound_speed: 340.0,
+    };
+    let f = Forcing {
+        incidence: 0.02,
+        specific_force_z: 30.0,
+        body_rate: [1.5, -2.0, 4.0],
+        theta1_dot: 0.0,
+        phi_dot: 6.0 + 400.0 * t,
+    };
+    (s, f)
+}
+
+/// x' = A(t) x + B(t) g(t) by RK4 at step `h`.
+fn reference(m: &Arc<OutOfPlaneModel>, h: f64) -> DVector<f64> {
+    let oop = OutOfPlane::new(m.clone());
+    let rhs = |t: f64, x: &DVector<f64>| -> DVector<f64> {
+        let (s, f) = at(t);
+        let (ss, _) = m.state_space(&s).unwrap();
+        let f_alpha = m.database.extras(s.theta1, s.phi, s.mach()).f_alpha;
+        let g = oop.forces_with(&s, &f, &f_alpha);
+        &ss.a * x + &ss.b * g
+    };
+    let mut x = DVector::zeros(m.states());
+    let steps = (SPAN / h).round() as usize;
+    for i in 0..steps {
+        let t = i as f64 * h;
+        let k1 = rhs(t, &x);
+        let k2 = rhs(t + 0.5 * h, &(&x + &k1 * (0.5 * h)));
+        let k3 = rhs(t + 0.5 * h, &(&x + &k2 * (0.5 * h)));
+        let k4 = rhs(t + h, &(&x + &k3 * h));
+        x += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+    }
+    x
+}
+
+#[derive(Clone, Copy, Debug)]
+enum Scheme {
+    Midpoint,
+    EndEtd,
+    Magnus4,
+}
+
+fn run(m: &Arc<OutOfPlaneModel>, scheme: Scheme, h: f64) -> DVector<f64> {
+    let mut oop = OutOfPlane::new(m.clone());
+    let steps = (SPAN / h).round() as usize;
+    let c = 3f64.sqrt() / 6.0;
+    for i in 0..steps {
+        let t = i as f64 * h;
+        let (s0, f0) = at(t);
+        let (s1, f1) = at(t + h);
+        let mid = Schedule {
+            theta1: 0.5 * (s0.theta1 + s1.theta1),
+            phi: 0.5 * (s0.phi + s1.phi),
+            ..s0
+        };
+        let fm = Forcing {
+            phi_dot: 0.5 * (f0.phi_dot + f1.phi_dot),
+            ..f0
+        };
+        match scheme {
+            Scheme::Midpoint => oop.advance(h, &mid, &fm),
+            Scheme::EndEtd => oop.advance_end(h, (&s0, &f0), (&s1, &f1), (&mid, &fm)),
+            Scheme::Magnus4 => {
+                let (a, fa) = at(t + (0.5 - c) * h);
+                let (b, fb) = at(t + (0.5 + c) * h);
+                oop.advance_moving(h, [(&a, &fa), (&b, &fb)], (&mid, &fm))
+            }
+        }
+        .unwrap();
+    }
+    oop.x()
+}
+
+/// Largest difference of the coordinates q / their largest reference value.
+fn error(m: &OutOfPlaneModel, x: &DVector<f64>, r: &DVector<f64>) -> f64 {
+    let n = m.coordinates();
+    let scale = r.rows(0, n).amax();
+    (x.rows(0, n) - r.rows(0, n)).amax() / scale
+}
+
+#[test]
+fn the_magnus_step_is_fourth_order_on_a_closed_form_time_varying_system() {
+    let a0 = DMatrix::from_row_slice(3, 3, &[-1.0, 2.0, 0.0, -3.0, -0.5, 1.0, 0.5, 0.0, -2.0]);
+    let j = DMatrix::from_row_slice(3, 3, &[0.0, 3.0, 0.0, -3.0, 0.0, 1.5, 0.0, -1.5, 0.0]);
+    let b0 = DVector::from_column_slice(&[1.0, -0.5, 2.0]);
+    let x0 = DVector::from_column_slice(&[0.3, 0.1, -0.2]);
+    let a_at = |t: f64| (&j * t).exp() * &a0 * (&j * -t).exp();
+    let b_at = |t: f64| (&j * t).exp() * &b0;
+    let span = 2.0;
+    // y(span) by the augmented exponential of [[A0 - J, b0], [0, 0]] span.
+    let mut aug = DMatrix::zeros(4, 4);
+    aug.view_mut((0, 0), (3, 3)).copy_from(&((&a0 - &j) * span));
+    aug.view_mut((0, 3), (3, 1)).copy_from(&(&b0 * span));
+    let e = aug.exp();
+    let y = e.view((0, 0), (3, 3)) * &x0 + e.view((0, 3), (3, 1));
+    let exact = (&j * span).exp() * y;
+    let c = 3f64.sqrt() / 6.0;
+    let err = |magnus: bool, steps: usize| -> f64 {
+        let h = span / steps as f64;
+        let mut x = x0.clone();
+        for i in 0..steps {
+            let t = i as f64 * h;
+            x = if magnus {
+                let (t1, t2) = (t + (0.5 - c) * h, t + (0.5 + c) * h);
+                let (a1, b1, a2, b2) = (a_at(t1), b_at(t1), a_at(t2), b_at(t2));
+                commutator_free_magnus4([(&a1, &b1), (&a2, &b2)], h, &x)
+            } else {
+                frozen_step(&a_at(t + 0.5 * h), &b_at(t + 0.5 * h), h, &x)
+            };
+        }
+        (x - &exact).amax() / exact.amax()
+    };
+    for (magnus, expected) in [(true, 16.0), (false, 4.0)] {
+        let e: Vec<f64> = [20, 40, 80, 160].iter().map(|&n| err(magnus, n)).collect();
+        let ratios: Vec<f64> = e.windows(2).map(|w| w[0] / w[1]).collect();
+        println!("magnus {magnus}: errors {e:?}, ratios {ratios:?}");
+        for q in ratios {
+            assert!(
+                (q / expected).log2().abs() < 0.25,
+                "ratio {q}, expected {expected}"
+            );
+        }
+    }
+}
+
+#[test]
+fn on_the_stiff_coarse_model_the_step_about_the_end_converges_and_is_closest() {
+    let m = model();
+    // (Against RK4 at 0.5 us: 3.5e-13 of the largest coordinate.)
+    let r = reference(&m, 1e-6);
+    let steps = [2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4];
+    let mut errors = Vec::new();
+    for scheme in [Scheme::Midpoint, Scheme::EndEtd, Scheme::Magnus4] {
+        let e: Vec<f64> = steps
+            .iter()
+            .map(|&h| error(&m, &run(&m, scheme, h), &r))
+            .collect();
+        let ratios: Vec<f64> = e.windows(2).map(|w| w[0] / w[1]).collect();
+        let show = |v: &[f64]| v.iter().map(|x| format!("{x:.3e}")).collect::<Vec<_>>();
+        println!(
+            "{scheme:?}: errors {:?} at h = {steps:?} s, ratios {:?}",
+            show(&e),
+            show(&ratios)
+        );
+        errors.push(e);
+    }
+    let [mid, end, magnus] = [&errors[0], &errors[1], &errors[2]];
+    for k in 1..steps.len() {
+        assert!(
+            end[k] < mid[k] && end[k] < magnus[k],
+            "h = {}: {} {} {}",
+            steps[k],
+            end[k],
+            mid[k],
+            magnus[k]
+        );
+    }
+    for w in end[1..].windows(2) {
+        assert!(w[0] / w[1] > 2.4, "{end:?}");
+    }
+}
+
+/// The outputs of a deployment through the model trait at step h, every
+/// 10 ms (tip.deflection, aero.lift).
+fn deployment(step: i32, h: f64) -> Vec<[f64; 2]> {
+    let mut m = FoldingWing::instantiate(&InstantiateContext::default())
+        .unwrap()
+        .with_model(model());
+    m.set_integer(vr::DEPLOYMENT_STEP, step);
+    m.set_real(vr::V, 200.0);
+    m.set_real(vr::RHO, 1.1);
+    m.set_real(vr::ALPHA, 0.02);
+    m.set_real(vr::SCHEDULE_TOLERANCE, 0.0);
+    m.exit_initialization(&mut VecLogger::default()).unwrap();
+    let per = (0.01 / h).round() as usize;
+    let mut out = Vec::new();
+    for i in 0..(0.2 / h).round() as usize {
+        m.do_step(i as f64 * h, h, &mut VecLogger::default())
+            .unwrap();
+        if (i + 1) % per == 0 {
+            out.push([m.get_real(vr::TIP_DEFLECTION), m.get_real(vr::AERO_LIFT)]);
+        }
+    }
+    assert!(m.get_boolean(vr::DEPLOYED));
+    out
+}
+
+#[test]
+fn the_deployment_through_the_model_trait_converges_with_the_step() {
+    for step in [0, 1, 2] {
+        let fine = deployment(step, 2.5e-4);
+        let scale: [f64; 2] =
+            std::array::from_fn(|j| fine.iter().map(|r| r[j].abs()).fold(0.0, f64::max));
+        let err = |h: f64| -> f64 {
+            deployment(step, h)
+                .iter()
+                .zip(&fine)
+                .flat_map(|(a, b)| (0..2).map(move |j| (a[j] - b[j]).abs() / scale[j]))
+                .fold(0.0, f64::max)
+        };
+        let (e1, e2) = (err(1e-3), err(5e-4));
+        println!("deployment_step {step}: 1 ms {e1:.3e}, 0.5 ms {e2:.3e} against 0.25 ms");
+        assert!(e1.is_finite() && e1 < 5e-2 && e2 < e1, "{step}: {e1} {e2}");
+    }
+}
