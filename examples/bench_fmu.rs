@@ -420,7 +420,7 @@ fn main() -> Result<(), Error> {
     drop(many);
     println!("memory: {dense:.0} kB per instance stepped once, {modal:.0} kB after the modal switch (RSS growth over 8 instances; the database is shared)");
     println!();
-    println!("| case | simulated / CPU time (/ wall time), aeroelastic | baseline (deployment core alone) | ratio of CPU times | difference to 0.1 ms steps (largest over the samples / largest of the reference): {} |", OUTPUTS.join(", "));
+    println!("| case | simulated / CPU time (/ wall time), aeroelastic | baseline (deployment core alone) | ratio of CPU times | difference to the reference (0.1 ms steps, or FOLDWING_BENCH_REFERENCE_STEP; largest over the samples / largest of the reference): {} |", OUTPUTS.join(", "));
     println!("|---|---|---|---|---|");
     if let Some(file) = args.get(3) {
         let db =

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table by `cargo run -p model-description`: do not edit by hand. -->
-<fmiModelDescription fmiVersion="2.0" modelName="FoldingWing" guid="{2074f1d0-ce7a-5c8a-19cc-af126b8b1de3}" description="Aeroelastic model of a missile&apos;s longitudinal double folding wing: deployment dynamics of the two plates and their loads on the missile" version="0.1.0" generationTool="FoldingWing model-description 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FoldingWing" guid="{b8c8ef17-1b32-083b-f6e2-e026f264f1fb}" description="Aeroelastic model of a missile&apos;s longitudinal double folding wing: deployment dynamics of the two plates and their loads on the missile" version="0.1.0" generationTool="FoldingWing model-description 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FoldingWing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -239,8 +239,8 @@
       <Integer min="0" max="31" start="0"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="aeroelastic.deployment_step" valueReference="132" description="the out-of-plane step while the wing opens (the configuration moving within the step): 1 (the default) exponential time differencing about the matrices of the step&apos;s end configuration, the moving matrices and forcing interpolated linearly over the step (second order; the stiff modes end in equilibrium with the end&apos;s matrices, where the outputs are read), 0 the matrices frozen at the mean of the step&apos;s end configurations (second order, as before: root loads some 20 times further off at 1 ms), 2 the fourth-order commutator-free Magnus step on the step&apos;s two Gauss points (two exponentials per step; fourth order where the modes are resolved, the stiff ones as with 0); steps without motion of the configuration are the same with all three (docs/timedomain.md)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="1"/>
+    <ScalarVariable name="aeroelastic.deployment_step" valueReference="132" description="the out-of-plane step while the wing opens (the configuration moving within the step): 3 (the default) exponential time differencing about the matrices of the step&apos;s end configuration, the moving matrices and forcing interpolated quadratically over the step (through its middle, the configuration there from the deployment); 1 the same interpolated linearly; both leave the stiff modes in equilibrium with the end&apos;s matrices, where the outputs are read; 0 the matrices frozen at the mean of the step&apos;s end configurations (as before: root loads some 20 times further off at 1 ms); 2 the fourth-order commutator-free Magnus step on the step&apos;s two Gauss points (two exponentials per step; fourth order where the modes are resolved, the stiff ones as with 0); steps without motion of the configuration are the same with all four (docs/timedomain.md)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="3" start="3"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="theta1" valueReference="200" description="inner wing angle about the root pin, from +x toward +y" causality="output" variability="continuous" initial="calculated">

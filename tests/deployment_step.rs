@@ -20,7 +20,9 @@
 //!   every step size; the step frozen at the middle (`advance`, 0) and the
 //!   Magnus step (`advance_moving`, 2) stall near 1e-3 of the deflection
 //!   (their stiff modes end in equilibrium with the middle's matrices, or
-//!   those near 0.83 h, not the end's: first order there).
+//!   those near 0.83 h, not the end's: first order there). The quadratic
+//!   form (`advance_end_quadratic`, 3, the default) is closer still from
+//!   1 ms down and converges beyond second order (ratios 4.6 to 8).
 //! - the deployment through the model trait, at 1 ms steps, stays within
 //!   the error the step sizes above give of its 0.25 ms run.
 
@@ -93,6 +95,7 @@ fn reference(m: &Arc<OutOfPlaneModel>, h: f64) -> DVector<f64> {
 enum Scheme {
     Midpoint,
     EndEtd,
+    EndQuadratic,
     Magnus4,
 }
 
@@ -116,6 +119,10 @@ fn run(m: &Arc<OutOfPlaneModel>, scheme: Scheme, h: f64) -> DVector<f64> {
         match scheme {
             Scheme::Midpoint => oop.advance(h, &mid, &fm),
             Scheme::EndEtd => oop.advance_end(h, (&s0, &f0), (&s1, &f1), (&mid, &fm)),
+            Scheme::EndQuadratic => {
+                let (sm, fmm) = at(t + 0.5 * h);
+                oop.advance_end_quadratic(h, (&s0, &f0), (&s1, &f1), (&mid, &fm), (&sm, &fmm))
+            }
             Scheme::Magnus4 => {
                 let (a, fa) = at(t + (0.5 - c) * h);
                 let (b, fb) = at(t + (0.5 + c) * h);
@@ -186,7 +193,12 @@ fn on_the_stiff_coarse_model_the_step_about_the_end_converges_and_is_closest() {
     let r = reference(&m, 1e-6);
     let steps = [2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4];
     let mut errors = Vec::new();
-    for scheme in [Scheme::Midpoint, Scheme::EndEtd, Scheme::Magnus4] {
+    for scheme in [
+        Scheme::Midpoint,
+        Scheme::EndEtd,
+        Scheme::EndQuadratic,
+        Scheme::Magnus4,
+    ] {
         let e: Vec<f64> = steps
             .iter()
             .map(|&h| error(&m, &run(&m, scheme, h), &r))
@@ -200,7 +212,7 @@ fn on_the_stiff_coarse_model_the_step_about_the_end_converges_and_is_closest() {
         );
         errors.push(e);
     }
-    let [mid, end, magnus] = [&errors[0], &errors[1], &errors[2]];
+    let [mid, end, quadratic, magnus] = [&errors[0], &errors[1], &errors[2], &errors[3]];
     for k in 1..steps.len() {
         assert!(
             end[k] < mid[k] && end[k] < magnus[k],
@@ -213,6 +225,14 @@ fn on_the_stiff_coarse_model_the_step_about_the_end_converges_and_is_closest() {
     }
     for w in end[1..].windows(2) {
         assert!(w[0] / w[1] > 2.4, "{end:?}");
+    }
+    // The quadratic form from 1 ms down: closer than the linear one, and
+    // beyond second order (its predictor's error shows at 2 ms).
+    for k in 1..steps.len() {
+        assert!(quadratic[k] < end[k], "{quadratic:?} {end:?}");
+    }
+    for w in quadratic[1..].windows(2) {
+        assert!(w[0] / w[1] > 4.4, "{quadratic:?}");
     }
 }
 
@@ -243,7 +263,7 @@ fn deployment(step: i32, h: f64) -> Vec<[f64; 2]> {
 
 #[test]
 fn the_deployment_through_the_model_trait_converges_with_the_step() {
-    for step in [0, 1, 2] {
+    for step in [0, 1, 2, 3] {
         let fine = deployment(step, 2.5e-4);
         let scale: [f64; 2] =
             std::array::from_fn(|j| fine.iter().map(|r| r[j].abs()).fold(0.0, f64::max));

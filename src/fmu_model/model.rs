@@ -899,7 +899,7 @@ impl Fmi2Model for FoldingWing {
             self.drop_early_model();
         } else if r == vr::DEPLOYMENT_STEP {
             // (The table's range, 0 to 2, is checked before.)
-            self.deployment_step = value.clamp(0, 2) as u8;
+            self.deployment_step = value.clamp(0, 3) as u8;
         }
     }
 
@@ -974,7 +974,8 @@ impl Fmi2Model for FoldingWing {
         // from the step's start (the same DOPRI5 core and events: a lock
         // impact inside the step is where it happens, the rates jump
         // there).
-        let gauss = if !at_rest && self.deployment_step == 2 && self.out_of_plane.is_some() {
+        let inside = !at_rest && self.out_of_plane.is_some();
+        let gauss = if inside && matches!(self.deployment_step, 2 | 3) {
             let mut inner = Deployment {
                 params: self.deployment.params.clone(),
                 state: start,
@@ -993,8 +994,13 @@ impl Fmi2Model for FoldingWing {
                 };
                 Some((schedule, self.forcing(st.qd.x, st.qd.y)))
             };
-            let c = 3f64.sqrt() / 6.0;
-            at(0.5 - c).zip(at(0.5 + c))
+            if self.deployment_step == 3 {
+                // (The middle of the step, twice: the quadratic form.)
+                at(0.5).map(|m| (m, m))
+            } else {
+                let c = 3f64.sqrt() / 6.0;
+                at(0.5 - c).zip(at(0.5 + c))
+            }
         } else {
             None
         };
@@ -1013,6 +1019,13 @@ impl Fmi2Model for FoldingWing {
                 }
             }
             let stepped = match &gauss {
+                Some(((sm, fm), _)) if self.deployment_step == 3 => oop.advance_end_quadratic(
+                    step_size,
+                    (&start_schedule, &start_forcing),
+                    (&end_schedule, &end_forcing),
+                    (&schedule, &forcing),
+                    (sm, fm),
+                ),
                 Some(((s1, f1), (s2, f2))) => {
                     oop.advance_moving(step_size, [(s1, f1), (s2, f2)], (&schedule, &forcing))
                 }
@@ -1181,7 +1194,7 @@ impl Fmi2Model for FoldingWing {
         restored.modes = u32::from_le_bytes(r.take::<4>().ok_or_else(|| bad("truncated"))?);
         restored.folded_modes = u32::from_le_bytes(r.take::<4>().ok_or_else(|| bad("truncated"))?);
         restored.deployment_step = match r.take::<1>().ok_or_else(|| bad("truncated"))? {
-            [o @ 0..=2] => o,
+            [o @ 0..=3] => o,
             _ => return Err(bad("values out of range")),
         };
         if restored.modes > variables::MAX_MODES as u32

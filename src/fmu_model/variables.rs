@@ -138,11 +138,13 @@ pub const SCHEDULE_TOLERANCE: f64 = 0.03;
 /// Start value of `aeroelastic.deployment_step`, the out-of-plane step
 /// while the configuration moves within it (docs/timedomain.md, Step): 0
 /// the matrices frozen at the middle configuration, 1 exponential time
-/// differencing about the end configuration (the default: it alone leaves
-/// the stiff modes in equilibrium with the end's matrices, where the
-/// outputs are read; root loads some 20 times closer at 1 ms), 2 the
-/// fourth-order commutator-free Magnus step.
-pub const DEPLOYMENT_STEP: i32 = 1;
+/// differencing about the end configuration with the moving terms linear
+/// over the step, 3 (the default) the same with them quadratic (through
+/// the middle of the step), 2 the fourth-order commutator-free Magnus
+/// step. 1 and 3 leave the stiff modes in equilibrium with the end's
+/// matrices, where the outputs are read (root loads some 20 times closer
+/// at 1 ms than 0); 3 is the closest at 1 ms on every output measured.
+pub const DEPLOYMENT_STEP: i32 = 3;
 
 /// Largest `aeroelastic.modes`: the structure's coordinates (31 with the
 /// default structural options).
@@ -385,8 +387,8 @@ static VARIABLES: [Variable; 88] = {
             "modal reduction of the out-of-plane model: 0 (the default) integrates all 31 structural coordinates (248 states); m = 1 to 31 projects them onto the m lowest normal modes of the deployed wing (one fixed basis q = T eta: states 2 m + 6 m, a Ritz projection valid at every configuration and most accurate near the deployed one), so that the exponentials and steps shrink with (8 m)^2 to ^3. Measured on the shipped database: m = 10 (80 states) keeps the deployed flutter speed within 0.01 % and the deployed outputs within 1e-4 of the full model's (alpha1 1e-2), and runs 10 times faster with V and rho changing every step (41x against 4x real time); the deployed modes alone miss the folded wing's deflections during the deployment (tip.deflection 20 % off): add aeroelastic.folded_modes = 4 there (docs/timedomain.md, Modal reduction)"),
         integer_parameter("aeroelastic.folded_modes", vr::AEROELASTIC_FOLDED_MODES, 0, 0, MAX_MODES,
             "with aeroelastic.modes > 0: adds the lowest this many normal modes of the folded wing (phi = 0) to the reduction's basis, mass-orthonormalized against the deployed ones (vectors they already span are dropped), so that the deflections during the deployment are represented too; 0 (the default) keeps the deployed modes alone; ignored with aeroelastic.modes = 0 (docs/timedomain.md)"),
-        integer_parameter("aeroelastic.deployment_step", vr::DEPLOYMENT_STEP, DEPLOYMENT_STEP, 0, 2,
-            "the out-of-plane step while the wing opens (the configuration moving within the step): 1 (the default) exponential time differencing about the matrices of the step's end configuration, the moving matrices and forcing interpolated linearly over the step (second order; the stiff modes end in equilibrium with the end's matrices, where the outputs are read), 0 the matrices frozen at the mean of the step's end configurations (second order, as before: root loads some 20 times further off at 1 ms), 2 the fourth-order commutator-free Magnus step on the step's two Gauss points (two exponentials per step; fourth order where the modes are resolved, the stiff ones as with 0); steps without motion of the configuration are the same with all three (docs/timedomain.md)"),
+        integer_parameter("aeroelastic.deployment_step", vr::DEPLOYMENT_STEP, DEPLOYMENT_STEP, 0, 3,
+            "the out-of-plane step while the wing opens (the configuration moving within the step): 3 (the default) exponential time differencing about the matrices of the step's end configuration, the moving matrices and forcing interpolated quadratically over the step (through its middle, the configuration there from the deployment); 1 the same interpolated linearly; both leave the stiff modes in equilibrium with the end's matrices, where the outputs are read; 0 the matrices frozen at the mean of the step's end configurations (as before: root loads some 20 times further off at 1 ms); 2 the fourth-order commutator-free Magnus step on the step's two Gauss points (two exponentials per step; fourth order where the modes are resolved, the stiff ones as with 0); steps without motion of the configuration are the same with all four (docs/timedomain.md)"),
         // ---- outputs -------------------------------------------------------
         output("theta1", vr::THETA1, 0.0, "rad", "inner wing angle about the root pin, from +x toward +y"),
         output("theta2", vr::THETA2, 0.0, "rad", "theta1 - phi (the paper's absolute outer angle, up to the sense of phi)"),

@@ -689,6 +689,9 @@ struct Correction {
     psi1: DMatrix<f64>,
     /// Psi2 = A0^-1 (Psi1 - h I) / h, columns n...
     psi2: Option<DMatrix<f64>>,
+    /// Psi3 = int_0^h exp(A0 (h - s)) (s / h)^2 ds = A0^-1 (2 Psi2 - h I) / h,
+    /// columns n.. (only for [`OutOfPlane::advance_end`]'s quadratic form).
+    psi3: Option<DMatrix<f64>>,
 }
 
 /// How a step maps the stored state (see [`OutOfPlane::stored_state`]).
@@ -1482,19 +1485,55 @@ impl OutOfPlane {
         end: (&Schedule, &Forcing),
         mid: (&Schedule, &Forcing),
     ) -> Result<(), String> {
+        self.advance_about_end(h, start, end, mid, None)
+    }
+
+    /// [`Self::advance_end`] with r(s) interpolated quadratically, through
+    /// its value at the middle of the step too: `middle` is the schedule
+    /// and forcing at t + h/2 (the configuration there from the
+    /// deployment), x(h/2) predicted as the mean of x(0) and the linear
+    /// form's x(h) (its error, O(h^2), enters r multiplied by
+    /// A(h/2) - A_e = O(h)): `x <- Phi_e x + Gamma_e g_e + (Psi1 - 3 Psi2
+    /// + 2 Psi3) d(0) + 4 (Psi2 - Psi3) d(h/2)` with d(s) = r(s) - B_e g_e
+    /// and Psi3 = int_0^h exp(A_e (h - s)) (s/h)^2 ds: third order where
+    /// the modes are resolved, the stiff modes as with the linear form.
+    pub fn advance_end_quadratic(
+        &mut self,
+        h: f64,
+        start: (&Schedule, &Forcing),
+        end: (&Schedule, &Forcing),
+        mid: (&Schedule, &Forcing),
+        middle: (&Schedule, &Forcing),
+    ) -> Result<(), String> {
+        self.advance_about_end(h, start, end, mid, Some(middle))
+    }
+
+    fn advance_about_end(
+        &mut self,
+        h: f64,
+        start: (&Schedule, &Forcing),
+        end: (&Schedule, &Forcing),
+        mid: (&Schedule, &Forcing),
+        middle: Option<(&Schedule, &Forcing)>,
+    ) -> Result<(), String> {
         let (se, fe) = end;
         let (s0, f0) = start;
         if s0.serves(se, &self.model.database, 0.0, true) || se.speed <= 0.0 {
             return self.advance(h, mid.0, mid.1);
         }
-        let reuse = self
-            .step
-            .as_ref()
-            .is_some_and(|st| st.schedule == *se && (st.h - h).abs() <= STEP_MATCH * h);
+        let want = if middle.is_some() { 3 } else { 2 };
+        let reuse = self.step.as_ref().is_some_and(|st| {
+            st.schedule == *se
+                && (st.h - h).abs() <= STEP_MATCH * h
+                && st
+                    .correction
+                    .as_ref()
+                    .is_some_and(|c| c.psi2.is_some() && (want < 3 || c.psi3.is_some()))
+        });
         if !reuse {
             let x = self.x();
             let order = self.order;
-            self.order = 2;
+            self.order = want;
             let made = self.discretize(h, se, false);
             self.order = order;
             let (step, _) = made?;
@@ -1530,9 +1569,33 @@ impl OutOfPlane {
         }
         w.next.gemv(1.0, transition, x, 0.0);
         w.next.gemv(1.0, input, &ge, 1.0);
+        let base = w.next.clone();
         w.next.gemv(1.0, &c.psi1, &w.dx, 1.0);
         if let Some(psi2) = &c.psi2 {
             w.next.gemv(-1.0, psi2, &w.dx, 1.0);
+        }
+        if let (Some((sm, fm)), Some(psi2), Some(psi3)) = (middle, &c.psi2, &c.psi3) {
+            // d(h/2) at the predicted x(h/2) = (x + linear x(h)) / 2.
+            let xm = (x + &w.next) * 0.5;
+            let st_m = self.model.structure_at(sm.theta1, sm.phi)?;
+            let am = self.model.accel(sm, &st_m)?;
+            let mut gm = DVector::zeros(n0);
+            forces_into(&self.model, sm, fm, &am.f_alpha, &mut gm);
+            let mut dm = DVector::zeros(w.dx.len());
+            am.apply(&xm, Some(&gm), &mut w.qa);
+            dm.rows_mut(0, n).copy_from(&w.qa);
+            c.accel.apply(&xm, Some(&ge), &mut w.qa);
+            dm.rows_mut(0, n).axpy(-1.0, &w.qa, 1.0);
+            for j in 0..nl {
+                dm[n + j] = (am.lag[j] - c.accel.lag[j]) * xm[2 * n + j];
+            }
+            // (Psi1 - 3 Psi2 + 2 Psi3) d0 + 4 (Psi2 - Psi3) dm.
+            w.next.copy_from(&base);
+            w.next.gemv(1.0, &c.psi1, &w.dx, 1.0);
+            w.next.gemv(-3.0, psi2, &w.dx, 1.0);
+            w.next.gemv(2.0, psi3, &w.dx, 1.0);
+            w.next.gemv(4.0, psi2, &dm, 1.0);
+            w.next.gemv(-4.0, psi3, &dm, 1.0);
         }
         if !w.next.iter().all(|v| v.is_finite()) {
             return Err("the out-of-plane state is no longer finite".into());
@@ -1581,6 +1644,7 @@ impl OutOfPlane {
                 self.correction(h, s, &ss, &transition)?.map(|mut c| {
                     c.psi1 = &modes.inverse * &c.psi1;
                     c.psi2 = c.psi2.map(|p| &modes.inverse * p);
+                    c.psi3 = c.psi3.map(|p| &modes.inverse * p);
                     c
                 })
             } else {
@@ -1686,11 +1750,19 @@ impl OutOfPlane {
         } else {
             None
         };
+        let psi3 = match &psi2 {
+            Some(p2) if self.order >= 3 => match solve(minus(&(p2 * 2.0), h)) {
+                Some(p) => Some(p / h),
+                None => return Ok(None),
+            },
+            _ => None,
+        };
         let st = self.model.structure_at(s.theta1, s.phi)?;
         Ok(Some(Box::new(Correction {
             accel: self.model.accel(s, &st)?,
             psi1,
             psi2,
+            psi3,
         })))
     }
 
