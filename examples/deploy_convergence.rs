@@ -5,7 +5,7 @@
 //! ```sh
 //! cargo run --release --example deploy_convergence -- build/resources/aero.db \
 //!     [steps in ms, comma-separated: 1,0.5,0.25,0.1] [reference step, ms: 0.02] \
-//!     [modes: 0 or m+f] [orders of the moving step: 2,4] [reference order: 4]
+//!     [modes: 0 or m+f] [aeroelastic.deployment_step list: 3,1,0] [the reference's: 3]
 //! ```
 //!
 //! Per output: the largest difference over the 10 ms samples divided by the
@@ -32,8 +32,8 @@ const OUTPUTS: [(&str, u32); 6] = [
     ("root.moment_y", vr::ROOT_MOMENT_Y),
 ];
 
-/// The outputs every 10 ms of the deployment at step `h`, with the moving
-/// step of `order`, and the CPU-independent wall time.
+/// The outputs every 10 ms of the deployment at step `h`, with
+/// `aeroelastic.deployment_step` `order`, and the wall time.
 fn run(mdl: &Arc<OutOfPlaneModel>, modes: (i32, i32), h: f64, order: i32) -> (Vec<Vec<f64>>, f64) {
     let mut m = FoldingWing::instantiate(&InstantiateContext::default()).unwrap();
     m = m.with_model(mdl.clone());
@@ -91,8 +91,8 @@ fn main() {
         let (m, f) = t.split_once('+').unwrap_or((t, "0"));
         (m.parse().unwrap(), f.parse().unwrap())
     });
-    let orders: Vec<i32> = list(5, "2,4").iter().map(|&o| o as i32).collect();
-    let ref_order = list(6, "4")[0] as i32;
+    let orders: Vec<i32> = list(5, "3,1,0").iter().map(|&o| o as i32).collect();
+    let ref_order = list(6, "3")[0] as i32;
     let database = Database::read(std::path::Path::new(db)).unwrap();
     let st = WingStructure::new(&Params::default(), &WingOptions::default()).unwrap();
     let mdl = Arc::new(
@@ -100,7 +100,7 @@ fn main() {
             .unwrap(),
     );
     println!(
-        "modes {}+{} ({} states); reference: {reference} ms, order {ref_order}",
+        "modes {}+{} ({} states); reference: {reference} ms, deployment_step {ref_order}",
         modes.0,
         modes.1,
         mdl.states()
@@ -114,15 +114,12 @@ fn main() {
             "order {order}: | h (ms) | wall (s) | {} |",
             names.join(" | ")
         );
-        let mut last: Option<Vec<(f64, usize)>> = None;
         let mut rows = Vec::new();
         for &h in &steps {
             let (samples, t) = run(&mdl, modes, h * 1e-3, order);
             let e = errors(&samples, &fine);
-            rows.push((h, t, e.clone()));
-            last = Some(e);
+            rows.push((h, t, e));
         }
-        let _ = last;
         for (k, (h, t, e)) in rows.iter().enumerate() {
             let cells: Vec<String> = e
                 .iter()

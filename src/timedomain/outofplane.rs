@@ -1493,10 +1493,12 @@ impl OutOfPlane {
     /// and forcing at t + h/2 (the configuration there from the
     /// deployment), x(h/2) predicted as the mean of x(0) and the linear
     /// form's x(h) (its error, O(h^2), enters r multiplied by
-    /// A(h/2) - A_e = O(h)): `x <- Phi_e x + Gamma_e g_e + (Psi1 - 3 Psi2
-    /// + 2 Psi3) d(0) + 4 (Psi2 - Psi3) d(h/2)` with d(s) = r(s) - B_e g_e
-    /// and Psi3 = int_0^h exp(A_e (h - s)) (s/h)^2 ds: third order where
-    /// the modes are resolved, the stiff modes as with the linear form.
+    /// A(h/2) - A_e = O(h)):
+    /// `x <- Phi_e x + Gamma_e g_e + (Psi1 - 3 Psi2 + 2 Psi3) d(0) + 4 (Psi2 - Psi3) d(h/2)`
+    /// with d(s) = r(s) - B_e g_e and Psi3 = int_0^h exp(A_e (h - s))
+    /// (s/h)^2 ds: beyond second order where the modes are resolved
+    /// (tests/deployment_step: error ratios 4.6 to 8 per halving), the
+    /// stiff modes as with the linear form.
     pub fn advance_end_quadratic(
         &mut self,
         h: f64,
