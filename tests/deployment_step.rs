@@ -25,6 +25,9 @@
 //!   1 ms down and converges beyond second order (ratios 4.6 to 8).
 //! - the deployment through the model trait, at 1 ms steps, stays within
 //!   the error the step sizes above give of its 0.25 ms run.
+//! - `aeroelastic.deployment_step` outside 0 to 3 is refused by name
+//!   through the C API; a state saved during the deployment continues bit
+//!   for bit in an instance of another form (the form is in the state).
 
 mod common;
 
@@ -277,5 +280,68 @@ fn the_deployment_through_the_model_trait_converges_with_the_step() {
         let (e1, e2) = (err(1e-3), err(5e-4));
         println!("deployment_step {step}: 1 ms {e1:.3e}, 0.5 ms {e2:.3e} against 0.25 ms");
         assert!(e1.is_finite() && e1 < 5e-2 && e2 < e1, "{step}: {e1} {e2}");
+    }
+}
+
+#[test]
+fn an_out_of_range_deployment_step_is_refused_by_name_through_the_c_api() {
+    let fmu = common::load();
+    let w = fmu.instantiate("step").unwrap();
+    let r = fmu.value_reference("aeroelastic.deployment_step").unwrap();
+    for bad in [-1, 4, 1000] {
+        assert!(w.set_integer(&[r], &[bad]).is_err(), "{bad}");
+        let said = w.log().iter().any(|e| {
+            e.message.contains("aeroelastic.deployment_step") && e.message.contains("[0, 3]")
+        });
+        assert!(said, "{:#?}", w.log());
+    }
+    w.setup_experiment(0.0, None).unwrap();
+    w.enter_initialization_mode().unwrap();
+    assert_eq!(w.get_integer(&[r]).unwrap(), vec![3]);
+    for good in [0, 1, 2, 3] {
+        w.set_integer(&[r], &[good]).unwrap();
+        assert_eq!(w.get_integer(&[r]).unwrap(), vec![good]);
+    }
+}
+
+/// A state saved in the middle of the deployment (the moving steps, the
+/// default form) continues bit for bit after a restore into another
+/// instance, and the form is part of the state.
+#[test]
+fn a_state_saved_during_the_deployment_continues_bit_for_bit() {
+    let make = |step: i32| {
+        let mut m = FoldingWing::instantiate(&InstantiateContext::default())
+            .unwrap()
+            .with_model(model());
+        m.set_integer(vr::DEPLOYMENT_STEP, step);
+        m.set_real(vr::V, 200.0);
+        m.set_real(vr::RHO, 1.1);
+        m.set_real(vr::ALPHA, 0.02);
+        m.exit_initialization(&mut VecLogger::default()).unwrap();
+        m
+    };
+    let h = 1e-3;
+    let mut a = make(3);
+    for i in 0..90 {
+        a.do_step(i as f64 * h, h, &mut VecLogger::default())
+            .unwrap();
+    }
+    let saved = a.serialize();
+    let mut b = make(0);
+    b.deserialize(&saved).unwrap();
+    assert_eq!(b.get_integer(vr::DEPLOYMENT_STEP), 3);
+    for i in 90..150 {
+        a.do_step(i as f64 * h, h, &mut VecLogger::default())
+            .unwrap();
+        b.do_step(i as f64 * h, h, &mut VecLogger::default())
+            .unwrap();
+        for r in [
+            vr::TIP_DEFLECTION,
+            vr::AERO_LIFT,
+            vr::ROOT_FORCE_Z,
+            vr::ALPHA1,
+        ] {
+            assert_eq!(a.get_real(r).to_bits(), b.get_real(r).to_bits(), "step {i}");
+        }
     }
 }
