@@ -15,7 +15,7 @@
 //!   per halving), the step frozen at the middle as h^2 (about 4).
 //! - on the coarse model, whose stiff modes (the root and pin springs)
 //!   settle within a step: the exponential time differencing about the
-//!   end (`advance_end`, the default `aeroelastic.deployment_step` 1)
+//!   end (`advance_end`, `aeroelastic.deployment_step` 1)
 //!   converges (error ratio about 3 per halving) and is the closest at
 //!   every step size; the step frozen at the middle (`advance`, 0) and the
 //!   Magnus step (`advance_moving`, 2) stall near 1e-3 of the deflection
@@ -23,8 +23,10 @@
 //!   those near 0.83 h, not the end's: first order there). The quadratic
 //!   form (`advance_end_quadratic`, 3, the default) is closer still from
 //!   1 ms down and converges beyond second order (ratios 4.6 to 8).
-//! - the deployment through the model trait, at 1 ms steps, stays within
-//!   the error the step sizes above give of its 0.25 ms run.
+//! - the deployment through the model trait (coarse model, every form):
+//!   tip.deflection and aero.lift at 1 ms within 5e-2 of the 0.25 ms run,
+//!   and closer at 0.5 ms (printed: 6.7e-3, 9.3e-4, 4.4e-3, 6.6e-4 at
+//!   1 ms for the forms 0 to 3).
 //! - `aeroelastic.deployment_step` outside 0 to 3 is refused by name
 //!   through the C API; a state saved during the deployment continues bit
 //!   for bit in an instance of another form (the form is in the state).
