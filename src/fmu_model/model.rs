@@ -938,8 +938,12 @@ impl Fmi2Model for FoldingWing {
             self.applied_impulse = self.inputs.impulse;
         }
         let env = self.inputs.environment();
-        // (The start of the step, for the configuration inside it.)
-        let start = self.deployment.state.clone();
+        // The start of the step, for the configuration inside it, where it
+        // may move (not with both locks engaged: nothing is cloned then).
+        let start = (self.out_of_plane.is_some()
+            && self.deployment_step != 0
+            && self.deployment.state.hold != [Hold::Lock, Hold::Lock])
+        .then(|| self.deployment.state.clone());
         if let Err(why) = self
             .deployment
             .advance(current_time + step_size, &env, &mut events)
@@ -961,21 +965,25 @@ impl Fmi2Model for FoldingWing {
         };
         let forcing = self.forcing(mid(before.1.x, s.qd.x), mid(before.1.y, s.qd.y));
         let at_rest = before.0 == s.q;
-        let start_schedule = Schedule {
-            theta1: before.0.x,
-            phi: before.0.y,
-            ..self.schedule_now()
-        };
-        let start_forcing = self.forcing(start.qd.x, start.qd.y);
-        let end_schedule = self.schedule_now();
-        let end_forcing = self.forcing(s.qd.x, s.qd.y);
-        // With order 4 a moving configuration is taken at the step's two
-        // Gauss points, from the deployment itself advanced there again
-        // from the step's start (the same DOPRI5 core and events: a lock
-        // impact inside the step is where it happens, the rates jump
-        // there).
-        let inside = !at_rest && self.out_of_plane.is_some();
-        let gauss = if inside && matches!(self.deployment_step, 2 | 3) {
+        let start = start.filter(|_| !at_rest);
+        // The schedules and forcings at the step's two ends, where it moves.
+        let ends = start.as_ref().map(|st| {
+            let start_schedule = Schedule {
+                theta1: before.0.x,
+                phi: before.0.y,
+                ..self.schedule_now()
+            };
+            (
+                (start_schedule, self.forcing(st.qd.x, st.qd.y)),
+                (self.schedule_now(), self.forcing(s.qd.x, s.qd.y)),
+            )
+        });
+        // `aeroelastic.deployment_step` 3 takes a moving configuration at
+        // the middle of the step too, 2 at its two Gauss points: from the
+        // deployment itself advanced there again from the step's start (the
+        // same DOPRI5 core and events: a lock impact inside the step is
+        // where it happens, the rates jump there).
+        let gauss = if let (Some(start), 2 | 3) = (start, self.deployment_step) {
             let mut inner = Deployment {
                 params: self.deployment.params.clone(),
                 state: start,
@@ -1018,24 +1026,18 @@ impl Fmi2Model for FoldingWing {
                     }
                 }
             }
-            let stepped = match &gauss {
-                Some(((sm, fm), _)) if self.deployment_step == 3 => oop.advance_end_quadratic(
-                    step_size,
-                    (&start_schedule, &start_forcing),
-                    (&end_schedule, &end_forcing),
-                    (&schedule, &forcing),
-                    (sm, fm),
-                ),
-                Some(((s1, f1), (s2, f2))) => {
-                    oop.advance_moving(step_size, [(s1, f1), (s2, f2)], (&schedule, &forcing))
+            let mid = (&schedule, &forcing);
+            let stepped = match (&gauss, &ends, self.deployment_step) {
+                (Some(((sm, fm), _)), Some(((s0, f0), (s1, f1))), 3) => {
+                    oop.advance_end_quadratic(step_size, (s0, f0), (s1, f1), mid, (sm, fm))
                 }
-                None if !at_rest && self.deployment_step == 1 => oop.advance_end(
-                    step_size,
-                    (&start_schedule, &start_forcing),
-                    (&end_schedule, &end_forcing),
-                    (&schedule, &forcing),
-                ),
-                None => oop.advance(step_size, &schedule, &forcing),
+                (Some(((s1, f1), (s2, f2))), _, 2) => {
+                    oop.advance_moving(step_size, [(s1, f1), (s2, f2)], mid)
+                }
+                (None, Some(((s0, f0), (s1, f1))), 1) => {
+                    oop.advance_end(step_size, (s0, f0), (s1, f1), mid)
+                }
+                _ => oop.advance(step_size, &schedule, &forcing),
             };
             if let Err(why) = stepped {
                 (self.deployment.state, self.applied_impulse) = saved;
