@@ -175,6 +175,8 @@ pub struct FoldingWing {
     modes: u32,
     /// `aeroelastic.folded_modes`: the folded wing's modes added.
     folded_modes: u32,
+    /// `aeroelastic.deployment_step`: 0, 1 or 2.
+    deployment_step: u8,
     given: Option<Given>,
     /// The out-of-plane motion, when the aeroelastic model runs.
     out_of_plane: Option<OutOfPlane>,
@@ -199,8 +201,8 @@ const STATE_MAGIC: &[u8; 4] = b"FWMS";
 /// 2: the out-of-plane parameters, the aeroelastic request and the
 /// out-of-plane states; 3: with the count of exact repeats of the cached
 /// step (which decides whether the stored states are modal coordinates);
-/// 4: with `aeroelastic.modes`.
-const STATE_VERSION: u16 = 4;
+/// 4: with `aeroelastic.modes`; 5: with `aeroelastic.deployment_step`.
+const STATE_VERSION: u16 = 5;
 
 /// Models built in this process, by the database's hash and
 /// `aeroelastic.modes`: an FMU reset per case of a sweep builds the
@@ -260,6 +262,7 @@ impl FoldingWing {
             schedule_tolerance: variables::SCHEDULE_TOLERANCE,
             modes: 0,
             folded_modes: 0,
+            deployment_step: variables::DEPLOYMENT_STEP as u8,
             given: None,
             out_of_plane: None,
             transonic: false,
@@ -880,6 +883,7 @@ impl Fmi2Model for FoldingWing {
         match r {
             vr::AEROELASTIC_MODES => self.modes as i32,
             vr::AEROELASTIC_FOLDED_MODES => self.folded_modes as i32,
+            vr::DEPLOYMENT_STEP => i32::from(self.deployment_step),
             _ => 0,
         }
     }
@@ -893,6 +897,9 @@ impl Fmi2Model for FoldingWing {
         } else if r == vr::AEROELASTIC_FOLDED_MODES {
             self.folded_modes = value.max(0) as u32;
             self.drop_early_model();
+        } else if r == vr::DEPLOYMENT_STEP {
+            // (The table's range, 0 to 2, is checked before.)
+            self.deployment_step = value.clamp(0, 3) as u8;
         }
     }
 
@@ -931,6 +938,12 @@ impl Fmi2Model for FoldingWing {
             self.applied_impulse = self.inputs.impulse;
         }
         let env = self.inputs.environment();
+        // The start of the step, for the configuration inside it, where it
+        // may move (not with both locks engaged: nothing is cloned then).
+        let start = (self.out_of_plane.is_some()
+            && self.deployment_step != 0
+            && self.deployment.state.hold != [Hold::Lock, Hold::Lock])
+        .then(|| self.deployment.state.clone());
         if let Err(why) = self
             .deployment
             .advance(current_time + step_size, &env, &mut events)
@@ -952,6 +965,53 @@ impl Fmi2Model for FoldingWing {
         };
         let forcing = self.forcing(mid(before.1.x, s.qd.x), mid(before.1.y, s.qd.y));
         let at_rest = before.0 == s.q;
+        let start = start.filter(|_| !at_rest);
+        // The schedules and forcings at the step's two ends, where it moves.
+        let ends = start.as_ref().map(|st| {
+            let start_schedule = Schedule {
+                theta1: before.0.x,
+                phi: before.0.y,
+                ..self.schedule_now()
+            };
+            (
+                (start_schedule, self.forcing(st.qd.x, st.qd.y)),
+                (self.schedule_now(), self.forcing(s.qd.x, s.qd.y)),
+            )
+        });
+        // `aeroelastic.deployment_step` 3 takes a moving configuration at
+        // the middle of the step too, 2 at its two Gauss points: from the
+        // deployment itself advanced there again from the step's start (the
+        // same DOPRI5 core and events: a lock impact inside the step is
+        // where it happens, the rates jump there).
+        let gauss = if let (Some(start), 2 | 3) = (start, self.deployment_step) {
+            let mut inner = Deployment {
+                params: self.deployment.params.clone(),
+                state: start,
+                tolerance: self.deployment.tolerance,
+            };
+            let mut scratch = Vec::new();
+            let mut at = |c: f64| -> Option<(Schedule, Forcing)> {
+                inner
+                    .advance(current_time + c * step_size, &env, &mut scratch)
+                    .ok()?;
+                let st = &inner.state;
+                let schedule = Schedule {
+                    theta1: st.q.x,
+                    phi: st.q.y,
+                    ..self.schedule_now()
+                };
+                Some((schedule, self.forcing(st.qd.x, st.qd.y)))
+            };
+            if self.deployment_step == 3 {
+                // (The middle of the step, twice: the quadratic form.)
+                at(0.5).map(|m| (m, m))
+            } else {
+                let c = 3f64.sqrt() / 6.0;
+                at(0.5 - c).zip(at(0.5 + c))
+            }
+        } else {
+            None
+        };
         // (Stepped in place: the instance's out-of-plane part is large.)
         if let Some(oop) = &mut self.out_of_plane {
             // A wing at rest over the step (on its locks, say) is in its
@@ -966,7 +1026,20 @@ impl Fmi2Model for FoldingWing {
                     }
                 }
             }
-            if let Err(why) = oop.advance(step_size, &schedule, &forcing) {
+            let mid = (&schedule, &forcing);
+            let stepped = match (&gauss, &ends, self.deployment_step) {
+                (Some(((sm, fm), _)), Some(((s0, f0), (s1, f1))), 3) => {
+                    oop.advance_end_quadratic(step_size, (s0, f0), (s1, f1), mid, (sm, fm))
+                }
+                (Some(((s1, f1), (s2, f2))), _, 2) => {
+                    oop.advance_moving(step_size, [(s1, f1), (s2, f2)], mid)
+                }
+                (None, Some(((s0, f0), (s1, f1))), 1) => {
+                    oop.advance_end(step_size, (s0, f0), (s1, f1), mid)
+                }
+                _ => oop.advance(step_size, &schedule, &forcing),
+            };
+            if let Err(why) = stepped {
                 (self.deployment.state, self.applied_impulse) = saved;
                 return Err(ModelError::new(format!(
                     "doStep from t = {current_time} s by {step_size} s failed in the out-of-plane model: {why}; the state is that at t = {current_time} s"
@@ -1022,6 +1095,7 @@ impl Fmi2Model for FoldingWing {
         out.extend_from_slice(&self.schedule_tolerance.to_le_bytes());
         out.extend_from_slice(&self.modes.to_le_bytes());
         out.extend_from_slice(&self.folded_modes.to_le_bytes());
+        out.push(self.deployment_step);
         // (A model built early for the outputs is no state: at rest, and
         // built again from the parameters when they are read.)
         match self.out_of_plane.as_ref().filter(|_| !self.early) {
@@ -1121,6 +1195,10 @@ impl Fmi2Model for FoldingWing {
         }
         restored.modes = u32::from_le_bytes(r.take::<4>().ok_or_else(|| bad("truncated"))?);
         restored.folded_modes = u32::from_le_bytes(r.take::<4>().ok_or_else(|| bad("truncated"))?);
+        restored.deployment_step = match r.take::<1>().ok_or_else(|| bad("truncated"))? {
+            [o @ 0..=3] => o,
+            _ => return Err(bad("values out of range")),
+        };
         if restored.modes > variables::MAX_MODES as u32
             || restored.folded_modes > variables::MAX_MODES as u32
         {

@@ -689,6 +689,9 @@ struct Correction {
     psi1: DMatrix<f64>,
     /// Psi2 = A0^-1 (Psi1 - h I) / h, columns n...
     psi2: Option<DMatrix<f64>>,
+    /// Psi3 = int_0^h exp(A0 (h - s)) (s / h)^2 ds = A0^-1 (2 Psi2 - h I) / h,
+    /// columns n.. (only for [`OutOfPlane::advance_end`]'s quadratic form).
+    psi3: Option<DMatrix<f64>>,
 }
 
 /// How a step maps the stored state (see [`OutOfPlane::stored_state`]).
@@ -1405,6 +1408,205 @@ impl OutOfPlane {
         Ok(())
     }
 
+    /// Advance by `h` > 0 while the configuration moves within the step:
+    /// `gauss` are the schedules and forcings at the step's two Gauss
+    /// points t + (1/2 -+ sqrt(3)/6) h (the inputs held, the configuration
+    /// and its rates those of the deployment there). Where their matrices
+    /// differ, the fourth-order commutator-free Magnus step (Blanes & Moan,
+    /// Appl. Numer. Math. 56, 2006; Blanes, Casas, Oteo & Ros, Phys. Rep.
+    /// 470, 2009, sec. 5) of the augmented system
+    /// (x, 1)' = [[A(t), B(t) g(t)], [0, 0]] (x, 1), so that the forcing's
+    /// variation is integrated with the matrices': with M_i that matrix at
+    /// the Gauss points, a1 = 1/4 + sqrt(3)/6, a2 = 1/4 - sqrt(3)/6,
+    /// `(x, 1) <- exp(h (a2 M_1 + a1 M_2)) exp(h (a1 M_1 + a2 M_2)) (x, 1)`:
+    /// two exponentials of (states + 1) square. The product's logarithm is
+    /// the two-point Gauss Magnus expansion,
+    /// `h/2 (M_1 + M_2) + sqrt(3) h^2 / 12 [M_2, M_1]` to O(h^5); that
+    /// single exponential (Iserles & Norsett 1999) is not usable here: the
+    /// series converges for h ||A|| < pi, and at 1 ms h ||A|| is some 500
+    /// (the 73 kHz structural mode): its commutator gave the stiff modes
+    /// real parts of hundreds per step, the state overflowed within the
+    /// deployment. Each factor here is the exponential of a matrix of the
+    /// model at a configuration near the Gauss points (a2 < 0: 4 % beyond
+    /// them), bounded as the frozen step is. The step is computed afresh
+    /// (no discretization is cached: the next step's schedule is another)
+    /// and the state is left as x. Where the two schedules share their
+    /// matrices (the stowed wing below the database's first theta1, where
+    /// only theta1 moves), the step is [`Self::advance`] at `mid` (the
+    /// schedule and forcing frozen at the middle of the step, as with
+    /// order 2).
+    pub fn advance_moving(
+        &mut self,
+        h: f64,
+        gauss: [(&Schedule, &Forcing); 2],
+        mid: (&Schedule, &Forcing),
+    ) -> Result<(), String> {
+        let db = &self.model.database;
+        let [(s1, f1), (s2, f2)] = gauss;
+        if s1.serves(s2, db, 0.0, true) {
+            return self.advance(h, mid.0, mid.1);
+        }
+        let gauss_point = |s: &Schedule, f: &Forcing| -> Result<_, String> {
+            let (ss, _) = self.model.state_space(s)?;
+            let f_alpha = db.extras(s.theta1, s.phi, s.mach()).f_alpha;
+            let b = &ss.b * self.forces_with(s, f, &f_alpha);
+            Ok((ss.a, b))
+        };
+        let (a1, b1) = gauss_point(s1, f1)?;
+        let (a2, b2) = gauss_point(s2, f2)?;
+        let x = commutator_free_magnus4([(&a1, &b1), (&a2, &b2)], h, &self.x());
+        if !x.iter().all(|v| v.is_finite()) {
+            return Err("the out-of-plane state is no longer finite".into());
+        }
+        self.state = x;
+        self.step = None;
+        self.generation.0 += 1;
+        self.recomputed += 1;
+        self.work.gamma_valid = false;
+        self.unsettle();
+        Ok(())
+    }
+
+    /// Advance by `h` while the configuration moves from `start` to `end`
+    /// (schedules and forcings at the step's ends): exponential time
+    /// differencing about the END's matrices A_e, x' = A_e x + r(s) with
+    /// r(s) = (A(s) - A_e) x(s) + B(s) g(s) interpolated linearly between
+    /// s = 0 and h (r(h) = B_e g_e does not depend on x(h): explicit),
+    /// `x <- Phi_e x + Gamma_e g_e + (Psi1 - Psi2) (r(0) - r(h))`, Psi1,
+    /// Psi2 of [`Correction`]. Stiff modes that settle within the step end
+    /// in the equilibrium of the end's matrices (where the outputs are
+    /// read), not of the middle's. Where the two ends share their matrices
+    /// (the stowed wing below the database's first theta1) or there is no
+    /// correction (V = 0), the step is [`Self::advance`] at `mid`.
+    pub fn advance_end(
+        &mut self,
+        h: f64,
+        start: (&Schedule, &Forcing),
+        end: (&Schedule, &Forcing),
+        mid: (&Schedule, &Forcing),
+    ) -> Result<(), String> {
+        self.advance_about_end(h, start, end, mid, None)
+    }
+
+    /// [`Self::advance_end`] with r(s) interpolated quadratically, through
+    /// its value at the middle of the step too: `middle` is the schedule
+    /// and forcing at t + h/2 (the configuration there from the
+    /// deployment), x(h/2) predicted as the mean of x(0) and the linear
+    /// form's x(h) (its error, O(h^2), enters r multiplied by
+    /// A(h/2) - A_e = O(h)):
+    /// `x <- Phi_e x + Gamma_e g_e + (Psi1 - 3 Psi2 + 2 Psi3) d(0) + 4 (Psi2 - Psi3) d(h/2)`
+    /// with d(s) = r(s) - B_e g_e and Psi3 = int_0^h exp(A_e (h - s))
+    /// (s/h)^2 ds: beyond second order where the modes are resolved
+    /// (tests/deployment_step: error ratios 4.6 to 8 per halving), the
+    /// stiff modes as with the linear form.
+    pub fn advance_end_quadratic(
+        &mut self,
+        h: f64,
+        start: (&Schedule, &Forcing),
+        end: (&Schedule, &Forcing),
+        mid: (&Schedule, &Forcing),
+        middle: (&Schedule, &Forcing),
+    ) -> Result<(), String> {
+        self.advance_about_end(h, start, end, mid, Some(middle))
+    }
+
+    fn advance_about_end(
+        &mut self,
+        h: f64,
+        start: (&Schedule, &Forcing),
+        end: (&Schedule, &Forcing),
+        mid: (&Schedule, &Forcing),
+        middle: Option<(&Schedule, &Forcing)>,
+    ) -> Result<(), String> {
+        let (se, fe) = end;
+        let (s0, f0) = start;
+        if s0.serves(se, &self.model.database, 0.0, true) || se.speed <= 0.0 {
+            return self.advance(h, mid.0, mid.1);
+        }
+        let want = if middle.is_some() { 3 } else { 2 };
+        let reuse = self.step.as_ref().is_some_and(|st| {
+            st.schedule == *se
+                && (st.h - h).abs() <= STEP_MATCH * h
+                && st
+                    .correction
+                    .as_ref()
+                    .is_some_and(|c| c.psi2.is_some() && (want < 3 || c.psi3.is_some()))
+        });
+        if !reuse {
+            let x = self.x();
+            let order = self.order;
+            self.order = want;
+            let made = self.discretize(h, se, false);
+            self.order = order;
+            let (step, _) = made?;
+            self.state = x;
+            self.step = Some(Box::new(step));
+            self.generation.0 += 1;
+            self.recomputed += 1;
+            self.work.gamma_valid = false;
+            self.unsettle();
+        }
+        let st = self.step.as_deref().expect("just set");
+        let (Some(c), Map::Dense { transition, input }) = (st.correction.as_deref(), &st.map)
+        else {
+            // (A singular A_e, or a modal step at the same schedule.)
+            return self.advance(h, mid.0, mid.1);
+        };
+        let n = self.model.coordinates();
+        let nl = c.accel.lag.len();
+        let w = &mut self.work;
+        w.prepare(&self.model, s0)?;
+        let a0 = w.accel.as_ref().expect("prepared");
+        let x = &self.state;
+        let n0 = self.model.coordinates();
+        let (mut g0, mut ge) = (DVector::zeros(n0), DVector::zeros(n0));
+        forces_into(&self.model, s0, f0, &a0.f_alpha, &mut g0);
+        forces_into(&self.model, se, fe, &st.f_alpha, &mut ge);
+        a0.apply(x, Some(&g0), &mut w.qa);
+        w.dx.rows_mut(0, n).copy_from(&w.qa);
+        c.accel.apply(x, Some(&ge), &mut w.qa);
+        w.dx.rows_mut(0, n).axpy(-1.0, &w.qa, 1.0);
+        for j in 0..nl {
+            w.dx[n + j] = (a0.lag[j] - c.accel.lag[j]) * x[2 * n + j];
+        }
+        w.next.gemv(1.0, transition, x, 0.0);
+        w.next.gemv(1.0, input, &ge, 1.0);
+        let base = w.next.clone();
+        w.next.gemv(1.0, &c.psi1, &w.dx, 1.0);
+        if let Some(psi2) = &c.psi2 {
+            w.next.gemv(-1.0, psi2, &w.dx, 1.0);
+        }
+        if let (Some((sm, fm)), Some(psi2), Some(psi3)) = (middle, &c.psi2, &c.psi3) {
+            // d(h/2) at the predicted x(h/2) = (x + linear x(h)) / 2.
+            let xm = (x + &w.next) * 0.5;
+            let st_m = self.model.structure_at(sm.theta1, sm.phi)?;
+            let am = self.model.accel(sm, &st_m)?;
+            let mut gm = DVector::zeros(n0);
+            forces_into(&self.model, sm, fm, &am.f_alpha, &mut gm);
+            let mut dm = DVector::zeros(w.dx.len());
+            am.apply(&xm, Some(&gm), &mut w.qa);
+            dm.rows_mut(0, n).copy_from(&w.qa);
+            c.accel.apply(&xm, Some(&ge), &mut w.qa);
+            dm.rows_mut(0, n).axpy(-1.0, &w.qa, 1.0);
+            for j in 0..nl {
+                dm[n + j] = (am.lag[j] - c.accel.lag[j]) * xm[2 * n + j];
+            }
+            // (Psi1 - 3 Psi2 + 2 Psi3) d0 + 4 (Psi2 - Psi3) dm.
+            w.next.copy_from(&base);
+            w.next.gemv(1.0, &c.psi1, &w.dx, 1.0);
+            w.next.gemv(-3.0, psi2, &w.dx, 1.0);
+            w.next.gemv(2.0, psi3, &w.dx, 1.0);
+            w.next.gemv(4.0, psi2, &dm, 1.0);
+            w.next.gemv(-4.0, psi3, &dm, 1.0);
+        }
+        if !w.next.iter().all(|v| v.is_finite()) {
+            return Err("the out-of-plane state is no longer finite".into());
+        }
+        std::mem::swap(&mut self.state, &mut self.work.next);
+        self.work.gamma_valid = false;
+        Ok(())
+    }
+
     /// The discretization at (h, s): with `modal`, modal when A has a
     /// well-conditioned eigenbasis ([`MAX_MODAL_CONDITION`]), with V^-1 (to
     /// take a state into it), else dense. A function of its arguments
@@ -1444,6 +1646,7 @@ impl OutOfPlane {
                 self.correction(h, s, &ss, &transition)?.map(|mut c| {
                     c.psi1 = &modes.inverse * &c.psi1;
                     c.psi2 = c.psi2.map(|p| &modes.inverse * p);
+                    c.psi3 = c.psi3.map(|p| &modes.inverse * p);
                     c
                 })
             } else {
@@ -1549,11 +1752,19 @@ impl OutOfPlane {
         } else {
             None
         };
+        let psi3 = match &psi2 {
+            Some(p2) if self.order >= 3 => match solve(minus(&(p2 * 2.0), h)) {
+                Some(p) => Some(p / h),
+                None => return Ok(None),
+            },
+            _ => None,
+        };
         let st = self.model.structure_at(s.theta1, s.phi)?;
         Ok(Some(Box::new(Correction {
             accel: self.model.accel(s, &st)?,
             psi1,
             psi2,
+            psi3,
         })))
     }
 
@@ -1977,6 +2188,51 @@ fn dense_discretization(ss: &StateSpace, h: f64) -> (DMatrix<f64>, DMatrix<f64>)
         e.view((0, 0), (ns, ns)).into_owned(),
         e.view((0, ns), (ns, n)).into_owned() * scale,
     )
+}
+
+/// One step of x' = A(t) x + b(t) by the fourth-order commutator-free
+/// Magnus method ([`OutOfPlane::advance_moving`]) from (A, b) at the two
+/// Gauss points t + (1/2 -+ sqrt(3)/6) h:
+/// `x <- exp(h (a2 M_1 + a1 M_2)) exp(h (a1 M_1 + a2 M_2)) (x, 1)`.
+pub fn commutator_free_magnus4(
+    gauss: [(&DMatrix<f64>, &DVector<f64>); 2],
+    h: f64,
+    x: &DVector<f64>,
+) -> DVector<f64> {
+    let [(a1, b1), (a2, b2)] = gauss;
+    let (w1, w2) = (0.25 + 3f64.sqrt() / 6.0, 0.25 - 3f64.sqrt() / 6.0);
+    let mut x = x.clone();
+    for (c1, c2) in [(w1, w2), (w2, w1)] {
+        let a = a1 * (c1 * h) + a2 * (c2 * h);
+        let b = b1 * (c1 * h) + b2 * (c2 * h);
+        x = augmented_exp_times(a, &b, &x);
+    }
+    x
+}
+
+/// The exact step of x' = A x + b (A, b constant) over `h`, as
+/// [`augmented_exp_times`] of (A h, b h): the frozen step of one schedule.
+pub fn frozen_step(a: &DMatrix<f64>, b: &DVector<f64>, h: f64, x: &DVector<f64>) -> DVector<f64> {
+    augmented_exp_times(a * h, &(b * h), x)
+}
+
+/// `Phi x + c` with `[[Phi, c], [0, 1]] = exp([[a, b], [0, 0]])` (the
+/// exact step of x' = a x + b over a unit time), balanced, the column b
+/// scaled as in [`dense_discretization`].
+fn augmented_exp_times(a: DMatrix<f64>, b: &DVector<f64>, x: &DVector<f64>) -> DVector<f64> {
+    let ns = a.nrows();
+    let norm1 = a
+        .column_iter()
+        .map(|c| c.iter().map(|v| v.abs()).sum::<f64>())
+        .fold(0.0, f64::max);
+    let scale = (b.iter().map(|v| v.abs()).sum::<f64>() / norm1.max(1.0)).max(f64::MIN_POSITIVE);
+    let mut aug = DMatrix::zeros(ns + 1, ns + 1);
+    aug.view_mut((0, 0), (ns, ns)).copy_from(&a);
+    aug.view_mut((0, ns), (ns, 1)).copy_from(&(b / scale));
+    let e = balanced_exp(aug);
+    let mut next = e.view((0, ns), (ns, 1)).column(0) * scale;
+    next.gemv(1.0, &e.view((0, 0), (ns, ns)), x, 1.0);
+    next
 }
 
 /// exp(X) through the balancing similarity ([`balance`]):
