@@ -22,6 +22,10 @@
 //! same cases run in-process through the model trait with that database,
 //! exact schedule, for the state count's effect.
 //!
+//! `FOLDWING_BENCH_VARYING_SPAN=5` runs the case with V and rho changing
+//! for 5 s instead of 0.2 s (at most the second argument; the accuracy
+//! columns compare the first 0.2 s), to profile its loop.
+//!
 //! `FOLDWING_BENCH_CASES=constant` (a substring of the names) runs only
 //! those cases; `FOLDWING_BENCH_TOLERANCES=0.01,0.1` runs those schedule
 //! tolerances instead of 0 and the default (in-process: the first of
@@ -30,7 +34,9 @@
 //! `FOLDWING_BENCH_MODES=0,8,10,12,10+4` runs the aeroelastic cases with
 //! those `aeroelastic.modes` (the modal reduction; `m+f`: with
 //! `aeroelastic.folded_modes` f; default 0 alone). In the FMU
-//! the error columns are then against the full model's 0.1 ms reference;
+//! the error columns are then against the full model's 0.1 ms reference
+//! (the truncation and the integrator) and against the same reduced
+//! model's 0.1 ms reference, made alike (the integrator alone);
 //! in-process the last column is the reduced model's difference to the
 //! full one (m = 0, the same 1 ms steps and tolerance; largest over 10 ms
 //! samples / largest of the full model's), and a row of the deployment
@@ -344,6 +350,17 @@ fn in_process(
     (Times::since(start, cpu0), samples)
 }
 
+/// The span of the case with V and rho changing: 0.2 s, or
+/// FOLDWING_BENCH_VARYING_SPAN (s; to profile the timed loop, whose 0.2 s
+/// are otherwise a small part of a run), at most `span`.
+fn varying_span(span: f64) -> f64 {
+    std::env::var("FOLDWING_BENCH_VARYING_SPAN")
+        .ok()
+        .and_then(|v| v.trim().parse().ok())
+        .unwrap_or(0.2f64)
+        .min(span)
+}
+
 fn main() -> Result<(), Error> {
     let args: Vec<String> = std::env::args().collect();
     let path = args.get(1).map_or("build/FoldingWing.fmu", |s| s.as_str());
@@ -401,8 +418,8 @@ fn main() -> Result<(), Error> {
     drop(many);
     println!("memory: {dense:.0} kB per instance stepped once, {modal:.0} kB after the modal switch (RSS growth over 8 instances; the database is shared)");
     println!();
-    println!("| case | simulated / CPU time (/ wall time), aeroelastic | baseline (deployment core alone) | ratio of CPU times | difference to 0.1 ms steps (largest over the samples / largest of the reference): {} |", OUTPUTS.join(", "));
-    println!("|---|---|---|---|---|");
+    println!("| case | simulated / CPU time (/ wall time), aeroelastic | baseline (deployment core alone) | ratio of CPU times | difference to 0.1 ms steps of the full model (largest over the samples / largest of the reference): {} | the same to 0.1 ms steps of the same (reduced) model |", OUTPUTS.join(", "));
+    println!("|---|---|---|---|---|---|");
     if let Some(file) = args.get(3) {
         let db =
             Database::read(std::path::Path::new(file)).map_err(|e| Error::Usage(e.to_string()))?;
@@ -421,7 +438,7 @@ fn main() -> Result<(), Error> {
             (
                 Case::Varying,
                 "deployed, V and rho every step",
-                span.min(0.2),
+                varying_span(span),
             ),
             (Case::Deploying, "during the deployment", 0.2),
         ] {
@@ -476,7 +493,7 @@ fn main() -> Result<(), Error> {
         (
             Case::Varying,
             "deployed, V and rho every step",
-            span.min(0.2),
+            varying_span(span),
         ),
         (Case::Deploying, "during the deployment (0 to 0.2 s)", 0.2),
     ] {
@@ -502,17 +519,33 @@ fn main() -> Result<(), Error> {
             .unwrap_or_else(|| vec![0.0, default_tol]);
         for modes in bench_modes() {
             MODES.with(|m| m.set(modes));
+            // A reduced model's own reference (the same m, f, made as the
+            // full one: 0.1 ms steps, exact schedule, dense): the difference
+            // to it is the integrator's (the schedule tolerance, the
+            // correction), the difference to the full one the truncation.
+            let own = if modes != (0, 0) {
+                Some(run(&fmu, case, true, 0.0, H / 10.0, reference_span, true)?.1)
+            } else {
+                None
+            };
+            let show = |e: Vec<f64>| {
+                e.iter()
+                    .map(|e| format!("{e:.1e}"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            };
             for &tol in &tolerances {
                 if case == Case::Constant && tol != 0.0 {
                     continue;
                 }
                 let (wall, samples) = run(&fmu, case, true, tol, H, span, false)?;
                 let n = fine.len();
-                let err: Vec<String> = rel_errors(&samples[..n], &fine)
-                    .iter()
-                    .map(|e| format!("{e:.1e}"))
-                    .collect();
-                rows.push((format!("{}+{}", modes.0, modes.1), tol, wall, err));
+                let err = show(rel_errors(&samples[..n], &fine));
+                let own_err = match &own {
+                    Some(o) => show(rel_errors(&samples[..o.len()], o)),
+                    None => "(the same)".to_string(),
+                };
+                rows.push((format!("{}+{}", modes.0, modes.1), tol, wall, err, own_err));
             }
         }
         MODES.with(|m| m.set((0, 0)));
@@ -521,15 +554,14 @@ fn main() -> Result<(), Error> {
             wall: base.wall.min(again.wall),
             cpu: base.cpu.min(again.cpu),
         };
-        for (modes, tol, t, err) in rows {
+        for (modes, tol, t, err, own_err) in rows {
             println!(
-                "| {name}, schedule_tolerance {tol}, aeroelastic.modes {modes} | {:.2}x ({:.2}x wall) | {:.1}x ({:.1}x wall) | {:.4} | {} |",
+                "| {name}, schedule_tolerance {tol}, aeroelastic.modes {modes} | {:.2}x ({:.2}x wall) | {:.1}x ({:.1}x wall) | {:.4} | {err} | {own_err} |",
                 span / t.cpu,
                 span / t.wall,
                 span / base.cpu,
                 span / base.wall,
                 base.cpu / t.cpu,
-                err.join(", ")
             );
         }
     }
