@@ -711,6 +711,52 @@ fn on_the_shipped_database_the_modal_form_reproduces_the_pade_exponential() {
     assert!(modal < 1e-10, "{modal}");
 }
 
+/// On the shipped database at the deployed schedule, unreduced and
+/// reduced to 10 and 10 + 4 folded modes: the block form of the augmented
+/// exponential (`exponential_augmented`, the FMU's discretization: its
+/// squarings chosen from the powers' norms) against nalgebra's Padé
+/// exponential of the whole balanced augmented matrix [[A, B], [0, 0]] h.
+#[test]
+fn on_the_shipped_database_the_augmented_exponential_matches_pade() {
+    use foldingwing::timedomain::statespace::{balance, exponential_augmented};
+    let Some(full) = shipped_model() else {
+        return;
+    };
+    let p = Params::default();
+    let s = Schedule {
+        theta1: p.lock_theta1,
+        phi: p.lock_phi,
+        speed: 250.0,
+        density: 1.1,
+        sound_speed: 340.29,
+    };
+    for (m, f) in [(0, 0), (10, 0), (10, 4)] {
+        let mdl =
+            OutOfPlaneModel::reduced_folded(full.structure.clone(), full.database.clone(), m, f)
+                .unwrap();
+        let (ss, _) = mdl.state_space(&s).unwrap();
+        let (ns, n, h) = (ss.len(), ss.n, 1e-3);
+        let mut aug = DMatrix::<f64>::zeros(ns + n, ns + n);
+        aug.view_mut((0, 0), (ns, ns)).copy_from(&(&ss.a * h));
+        // The input block scaled to A h's norm, as the FMU does.
+        let bh = &ss.b * (h * (ss.a * h).norm() / (&ss.b * h).norm());
+        aug.view_mut((0, ns), (ns, n)).copy_from(&bh);
+        balance(&mut aug);
+        let pade = aug.clone().exp();
+        let (phi, gamma) = exponential_augmented(
+            &aug.view((0, 0), (ns, ns)).into_owned(),
+            &aug.view((0, ns), (ns, n)).into_owned(),
+        );
+        let top = pade.amax();
+        let e_phi = (&phi - pade.view((0, 0), (ns, ns))).amax() / top;
+        let e_gamma = (&gamma - pade.view((0, ns), (ns, n))).amax() / top;
+        println!(
+            "modes {m} + {f} ({ns} states): block Taylor-16 against Padé {e_phi:.1e} (Phi), {e_gamma:.1e} (Gamma) of the largest entry"
+        );
+        assert!(e_phi < 1e-12 && e_gamma < 1e-12, "{e_phi} {e_gamma}");
+    }
+}
+
 /// A modal step reused within the schedule tolerance (V moved by less
 /// than it) stays modal, and a state saved then continues bit for bit in
 /// another instance: the stored modal coordinates are read in the same

@@ -43,7 +43,8 @@
 use super::database::Database;
 use super::rational::RationalAero;
 use super::statespace::{
-    assemble_rational, balance, exponential, real_modes, RealModes, StateSpace, Structure,
+    assemble_rational, balance, exponential, exponential_augmented, real_modes, RealModes,
+    StateSpace, Structure,
 };
 use crate::model::geometry::Configuration;
 use crate::structure::legendre::gauss_legendre;
@@ -132,6 +133,12 @@ pub struct OutOfPlaneModel {
     /// the folded wing's modes added) ([`Self::reduced_folded`]); (0, 0)
     /// unreduced.
     reduction: (usize, usize),
+    /// The last [`Self::structure_at`] (its (theta1, phi) bits): a step's
+    /// discretization, its correction and the output maps each ask for
+    /// the same configuration, and C(phi), Caughey's damping, costs a
+    /// symmetric eigenproblem of the full structure each time (a function
+    /// of the key: reused or not, the same bits).
+    structure_cache: std::sync::Mutex<Option<((u64, u64), Structure)>>,
 }
 
 impl OutOfPlaneModel {
@@ -159,6 +166,7 @@ impl OutOfPlaneModel {
             basis: None,
             root_rows: None,
             reduction: (0, 0),
+            structure_cache: Default::default(),
         })
     }
 
@@ -303,6 +311,7 @@ impl OutOfPlaneModel {
             reduction: (t.ncols(), 0),
             basis: Some(t),
             structure: full.structure,
+            structure_cache: Default::default(),
         })
     }
 
@@ -373,6 +382,23 @@ impl OutOfPlaneModel {
     /// The structure's M, C(phi), K(phi) at the configuration, in the
     /// model's coordinates (T^T X T with a reduction).
     pub fn structure_at(&self, theta1: f64, phi: f64) -> Result<Structure, String> {
+        let key = (theta1.to_bits(), phi.to_bits());
+        let cache = || {
+            self.structure_cache
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+        };
+        if let Some((k, st)) = &*cache() {
+            if *k == key {
+                return Ok(st.clone());
+            }
+        }
+        let st = self.structure_uncached(theta1, phi)?;
+        *cache() = Some((key, st.clone()));
+        Ok(st)
+    }
+
+    fn structure_uncached(&self, theta1: f64, phi: f64) -> Result<Structure, String> {
         let m = self
             .structure
             .matrices(theta1, phi)
@@ -1972,26 +1998,25 @@ fn dense_discretization(ss: &StateSpace, h: f64) -> (DMatrix<f64>, DMatrix<f64>)
     let mut aug = DMatrix::zeros(ns + n, ns + n);
     aug.view_mut((0, 0), (ns, ns)).copy_from(&ah);
     aug.view_mut((0, ns), (ns, n)).copy_from(&(bh / scale));
-    let e = balanced_exp(aug);
-    (
-        e.view((0, 0), (ns, ns)).into_owned(),
-        e.view((0, ns), (ns, n)).into_owned() * scale,
-    )
-}
-
-/// exp(X) through the balancing similarity ([`balance`]):
-/// exp(X) = D exp(D^-1 X D) D^-1, exact in the scaling, and the
-/// exponential of the balanced matrix rounds far less.
-fn balanced_exp(mut x: DMatrix<f64>) -> DMatrix<f64> {
-    let n = x.nrows();
-    let d = balance(&mut x);
-    let mut e = exponential(&x);
-    for i in 0..n {
-        for j in 0..n {
-            e[(i, j)] *= d[i] / d[j];
+    // Balanced as the whole augmented matrix (its zero rows are left
+    // alone: D = 1 on the inputs), then exponentiated in its block form
+    // ([`exponential_augmented`]): exp(X) = D exp(D^-1 X D) D^-1.
+    let d = balance(&mut aug);
+    let (mut phi, mut gamma) = exponential_augmented(
+        &aug.view((0, 0), (ns, ns)).into_owned(),
+        &aug.view((0, ns), (ns, n)).into_owned(),
+    );
+    for j in 0..ns {
+        for i in 0..ns {
+            phi[(i, j)] *= d[i] / d[j];
         }
     }
-    e
+    for j in 0..n {
+        for i in 0..ns {
+            gamma[(i, j)] *= d[i] / d[ns + j] * scale;
+        }
+    }
+    (phi, gamma)
 }
 
 /// The out-of-plane outputs at a communication point (SI, frame B).
