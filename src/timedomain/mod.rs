@@ -4,6 +4,7 @@
 
 pub mod database;
 pub mod flutter_table;
+pub mod gemv;
 pub mod minstate;
 pub mod outofplane;
 pub mod rational;

@@ -41,6 +41,7 @@
 //!   structure's omega^2 > 4e5 1/s^2) are neglected.
 
 use super::database::Database;
+use super::gemv::gemv;
 use super::rational::RationalAero;
 use super::statespace::{
     assemble_rational, balance, exponential, exponential_augmented, real_modes, RealModes,
@@ -690,10 +691,11 @@ impl Accel {
             Some(g) => out.copy_from(g),
             None => out.fill(0.0),
         }
-        out.gemv(-1.0, &self.kbar, &x.rows(0, n), 1.0);
-        out.gemv(-1.0, &self.cbar, &x.rows(n, n), 1.0);
+        let (x, o) = (x.as_slice(), out.as_mut_slice());
+        gemv(o, -1.0, &self.kbar, &x[..n], true);
+        gemv(o, -1.0, &self.cbar, &x[n..2 * n], true);
         if nl > 0 {
-            out.gemv(1.0, &self.dq, &x.rows(2 * n, nl), 1.0);
+            gemv(o, 1.0, &self.dq, &x[2 * n..2 * n + nl], true);
         }
         self.mbar.solve_mut(out);
     }
@@ -1304,21 +1306,28 @@ impl OutOfPlane {
         match &st.map {
             Map::Dense { transition, input } => {
                 // x <- Phi x + Gamma g, into a preallocated buffer.
+                // (The products by [`gemv`]: fused, four rows at a time.)
                 if !reuse {
-                    w.gamma_g.gemv(1.0, input, &w.g, 0.0);
+                    gemv(w.gamma_g.as_mut_slice(), 1.0, input, w.g.as_slice(), false);
                 }
-                w.next.gemv(1.0, transition, state, 0.0);
+                gemv(
+                    w.next.as_mut_slice(),
+                    1.0,
+                    transition,
+                    state.as_slice(),
+                    false,
+                );
                 w.next += &w.gamma_g;
                 if let (Some(c), Some(at)) = (correction, &w.accel) {
                     // a = Phi x + Gamma g + Psi1 (dA x + dB g).
                     perturbation(&c.accel, at, state, Some(&w.g), &mut w.dx, &mut w.qa);
-                    w.next.gemv(1.0, &c.psi1, &w.dx, 1.0);
+                    gemv(w.next.as_mut_slice(), 1.0, &c.psi1, w.dx.as_slice(), true);
                     if let Some(psi2) = &c.psi2 {
                         // x <- a + Psi2 dA (a - x).
                         w.delta.copy_from(&w.next);
                         w.delta -= state;
                         perturbation(&c.accel, at, &w.delta, None, &mut w.dx, &mut w.qa);
-                        w.next.gemv(1.0, psi2, &w.dx, 1.0);
+                        gemv(w.next.as_mut_slice(), 1.0, psi2, w.dx.as_slice(), true);
                     }
                 }
             }

@@ -1,0 +1,125 @@
+//! `y <- beta y + alpha A x` for the dense column-major matrices of a
+//! step (the transition, the input map, the correction's Psi1 and Psi2,
+//! the rows of q''), with a fused multiply-add per term in a fixed order:
+//! per entry `y_i = fma(a_ij, alpha x_j, y_i)` for j = 0, 1, .. in turn,
+//! whatever the machine. Where the CPU has AVX2 and FMA (checked at run
+//! time) the same operations run four rows at a time; elsewhere
+//! `f64::mul_add` computes the same correctly rounded fma (IEEE 754), so
+//! the results are the same bits either way. nalgebra's generic gemv runs
+//! on the baseline x86-64 (SSE2, two lanes, no fma): the four products of
+//! a corrected step, some 18 k multiply-adds on the 80 states of
+//! `aeroelastic.modes` = 10, were half of that step's time.
+
+use nalgebra::DMatrix;
+
+/// `y <- alpha A x` (`accumulate` false) or `y <- y + alpha A x`.
+pub fn gemv(y: &mut [f64], alpha: f64, a: &DMatrix<f64>, x: &[f64], accumulate: bool) {
+    let (m, k) = a.shape();
+    assert!(y.len() == m && x.len() == k, "gemv: shapes");
+    if !accumulate {
+        y.fill(0.0);
+    }
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            // SAFETY: the CPU has the features the function is built for.
+            unsafe { gemv_avx2(y, alpha, a.as_slice(), x) };
+            return;
+        }
+    }
+    body(y, alpha, a.as_slice(), x);
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn gemv_avx2(y: &mut [f64], alpha: f64, a: &[f64], x: &[f64]) {
+    body(y, alpha, a, x);
+}
+
+/// Four columns at a time (each entry of y loaded and stored once per
+/// four terms), the terms of an entry in the order of j.
+#[inline(always)]
+fn body(y: &mut [f64], alpha: f64, a: &[f64], x: &[f64]) {
+    let m = y.len();
+    let k = x.len();
+    let mut j = 0;
+    while j + 4 <= k {
+        let (x0, x1, x2, x3) = (
+            alpha * x[j],
+            alpha * x[j + 1],
+            alpha * x[j + 2],
+            alpha * x[j + 3],
+        );
+        let c0 = &a[j * m..(j + 1) * m];
+        let c1 = &a[(j + 1) * m..(j + 2) * m];
+        let c2 = &a[(j + 2) * m..(j + 3) * m];
+        let c3 = &a[(j + 3) * m..(j + 4) * m];
+        for i in 0..m {
+            let mut v = y[i];
+            v = c0[i].mul_add(x0, v);
+            v = c1[i].mul_add(x1, v);
+            v = c2[i].mul_add(x2, v);
+            v = c3[i].mul_add(x3, v);
+            y[i] = v;
+        }
+        j += 4;
+    }
+    while j < k {
+        let xj = alpha * x[j];
+        let c = &a[j * m..(j + 1) * m];
+        for (v, c) in y.iter_mut().zip(c) {
+            *v = c.mul_add(xj, *v);
+        }
+        j += 1;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Against the sum in exact rational arithmetic's stand-in, a
+    /// compensated double-double sum (error far below the one fma
+    /// rounding per term), and the run-time path against the portable
+    /// one, bit for bit.
+    #[test]
+    fn the_product_is_accurate_and_the_same_bits_on_either_path() {
+        let (m, k) = (37, 23);
+        let a = DMatrix::from_fn(m, k, |i, j| {
+            ((i * 7 + j * 13) as f64).sin() * 10f64.powi((i % 5) as i32)
+        });
+        let x: Vec<f64> = (0..k).map(|j| (j as f64 * 0.37).cos()).collect();
+        let y0: Vec<f64> = (0..m).map(|i| (i as f64).sqrt()).collect();
+        let mut y = y0.clone();
+        gemv(&mut y, -1.5, &a, &x, true);
+        let mut portable = y0.clone();
+        body(&mut portable, -1.5, a.as_slice(), &x);
+        assert_eq!(
+            y.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+            portable.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+        );
+        for i in 0..m {
+            // Two-sum accumulation of the exact products (TwoProduct by fma).
+            let (mut s, mut e) = (y0[i], 0.0f64);
+            for j in 0..k {
+                let p = a[(i, j)] * (-1.5 * x[j]);
+                let pe = a[(i, j)].mul_add(-1.5 * x[j], -p);
+                let t = s + p;
+                let bp = t - s;
+                e += (s - (t - bp)) + (p - bp) + pe;
+                s = t;
+            }
+            let exact = s + e;
+            let scale: f64 =
+                (0..k).map(|j| (a[(i, j)] * x[j]).abs()).sum::<f64>() * 1.5 + y0[i].abs();
+            assert!((y[i] - exact).abs() <= 1e-15 * scale * k as f64, "{i}");
+        }
+        let mut z = vec![7.0; m];
+        gemv(&mut z, 1.0, &a, &x, false);
+        let nal = &a * nalgebra::DVector::from_vec(x.clone());
+        for i in 0..m {
+            assert!((z[i] - nal[i]).abs() <= 1e-14 * nal.amax());
+        }
+    }
+}
