@@ -137,19 +137,27 @@ impl StateSpace {
 pub fn balance(x: &mut DMatrix<f64>) -> Vec<f64> {
     let n = x.nrows();
     let mut d = vec![1.0f64; n];
-    // The rows are read from a transposed copy, kept equal to x (the
-    // same multiplications by powers of two), so that both sums read
-    // contiguous memory; each sum is of the entries off the diagonal, in
-    // four partial sums (a heuristic: only their ratio to a power of two
-    // matters).
-    let mut xt = x.transpose();
-    let off_diagonal = |v: &[f64], i: usize| abs_sum(&v[..i]) + abs_sum(&v[i + 1..]);
+    // x is scaled once at the end: during the sweeps the sums of the
+    // balanced matrix D^-1 X D are read from X itself, column i's as
+    // d_i sum_j |x_ji| / d_j and row i's as sum_j |x_ij| d_j / d_i (the
+    // rows from a transposed copy, so that both read contiguous memory).
+    // Products by powers of two are exact: these are the sums of the
+    // scaled entries, without writing them at every update (strided rows
+    // out of the first-level cache: most of the time before). Each sum is
+    // of the entries off the diagonal, in four partial sums (a heuristic:
+    // only its ratio to the other, to a power of two, matters).
+    let xt = x.transpose();
+    let mut dinv = vec![1.0f64; n];
+    let weighted = |v: &[f64], w: &[f64], i: usize| {
+        abs_dot(&v[..i], &w[..i]) + abs_dot(&v[i + 1..], &w[i + 1..])
+    };
     for _ in 0..20 {
         let mut done = true;
         for i in 0..n {
-            let c = off_diagonal(x.column(i).as_slice(), i);
-            let r = off_diagonal(xt.column(i).as_slice(), i);
-            if c == 0.0 || r == 0.0 {
+            let c = weighted(x.column(i).as_slice(), &dinv, i) * d[i];
+            let r = weighted(xt.column(i).as_slice(), &d, i) * dinv[i];
+            // (Not finite: the loops below would not end on two infinities.)
+            if c == 0.0 || r == 0.0 || !(c + r).is_finite() {
                 continue;
             }
             let mut f = 1.0;
@@ -168,32 +176,37 @@ pub fn balance(x: &mut DMatrix<f64>) -> Vec<f64> {
             if c2 + r2 < 0.95 * s {
                 done = false;
                 d[i] *= f;
-                // Row i divided by f, column i multiplied (the diagonal
-                // entry both, unchanged), in x and in its transpose.
-                x.row_mut(i).scale_mut(1.0 / f);
-                x.column_mut(i).scale_mut(f);
-                xt.column_mut(i).scale_mut(1.0 / f);
-                xt.row_mut(i).scale_mut(f);
+                dinv[i] = 1.0 / d[i];
             }
         }
         if done {
             break;
         }
     }
+    for j in 0..n {
+        for i in 0..n {
+            x[(i, j)] = x[(i, j)] * dinv[i] * d[j];
+        }
+    }
     d
 }
 
-/// Sum of magnitudes in four interleaved partial sums.
-fn abs_sum(v: &[f64]) -> f64 {
+/// `sum_k |v_k| w_k` in four interleaved partial sums.
+fn abs_dot(v: &[f64], w: &[f64]) -> f64 {
     let mut acc = [0.0f64; 4];
-    let chunks = v.chunks_exact(4);
-    let rest = chunks.remainder();
-    for c in chunks {
+    let (cv, cw) = (v.chunks_exact(4), w.chunks_exact(4));
+    let rest: f64 = cv
+        .remainder()
+        .iter()
+        .zip(cw.remainder())
+        .map(|(v, w)| v.abs() * w)
+        .sum();
+    for (a, b) in cv.zip(cw) {
         for k in 0..4 {
-            acc[k] += c[k].abs();
+            acc[k] += a[k].abs() * b[k];
         }
     }
-    (acc[0] + acc[1]) + (acc[2] + acc[3]) + rest.iter().map(|v| v.abs()).sum::<f64>()
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + rest
 }
 
 /// exp(X) by scaling and squaring of the Taylor polynomial of degree 16,
@@ -820,7 +833,7 @@ mod tests {
         let d = balance(&mut x);
         for j in 0..n {
             for i in 0..n {
-                assert_eq!(x[(i, j)], x0[(i, j)] / d[i] * d[j]);
+                assert_eq!(x[(i, j)], x0[(i, j)] / d[i] * d[j], "{i} {j}");
             }
         }
         let off = |v: Vec<f64>, i: usize| -> f64 {
@@ -872,7 +885,7 @@ mod tests {
         // remainder that meets the bound it was chosen for.
         let t = [1.0, 52.0, 27.6f64.powi(2), 23.2f64.powi(3), 20.7f64.powi(4)];
         let s = squarings(&t);
-        assert!(s <= 7 && s >= 4, "{s}");
+        assert!((4..=7).contains(&s), "{s}");
         let y: Vec<f64> = (0..5).map(|j| t[j] * 2f64.powi(-(j as i32) * s)).collect();
         assert!(
             taylor16_remainder(&[y[0], y[1], y[2], y[3], y[4]])
