@@ -41,9 +41,11 @@
 //!   structure's omega^2 > 4e5 1/s^2) are neglected.
 
 use super::database::Database;
+use super::gemv::gemv;
 use super::rational::RationalAero;
 use super::statespace::{
-    assemble_rational, balance, exponential, real_modes, RealModes, StateSpace, Structure,
+    assemble_rational, balance, exponential, exponential_augmented, real_modes, RealModes,
+    StateSpace, Structure,
 };
 use crate::model::geometry::Configuration;
 use crate::structure::legendre::gauss_legendre;
@@ -132,6 +134,12 @@ pub struct OutOfPlaneModel {
     /// the folded wing's modes added) ([`Self::reduced_folded`]); (0, 0)
     /// unreduced.
     reduction: (usize, usize),
+    /// The last [`Self::structure_at`] (its (theta1, phi) bits): a step's
+    /// discretization, its correction and the output maps each ask for
+    /// the same configuration, and C(phi), Caughey's damping, costs a
+    /// symmetric eigenproblem of the full structure each time (a function
+    /// of the key: reused or not, the same bits).
+    structure_cache: std::sync::Mutex<Option<((u64, u64), Structure)>>,
 }
 
 impl OutOfPlaneModel {
@@ -159,6 +167,7 @@ impl OutOfPlaneModel {
             basis: None,
             root_rows: None,
             reduction: (0, 0),
+            structure_cache: Default::default(),
         })
     }
 
@@ -303,6 +312,7 @@ impl OutOfPlaneModel {
             reduction: (t.ncols(), 0),
             basis: Some(t),
             structure: full.structure,
+            structure_cache: Default::default(),
         })
     }
 
@@ -373,6 +383,23 @@ impl OutOfPlaneModel {
     /// The structure's M, C(phi), K(phi) at the configuration, in the
     /// model's coordinates (T^T X T with a reduction).
     pub fn structure_at(&self, theta1: f64, phi: f64) -> Result<Structure, String> {
+        let key = (theta1.to_bits(), phi.to_bits());
+        let cache = || {
+            self.structure_cache
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+        };
+        if let Some((k, st)) = &*cache() {
+            if *k == key {
+                return Ok(st.clone());
+            }
+        }
+        let st = self.structure_uncached(theta1, phi)?;
+        *cache() = Some((key, st.clone()));
+        Ok(st)
+    }
+
+    fn structure_uncached(&self, theta1: f64, phi: f64) -> Result<Structure, String> {
         let m = self
             .structure
             .matrices(theta1, phi)
@@ -664,10 +691,11 @@ impl Accel {
             Some(g) => out.copy_from(g),
             None => out.fill(0.0),
         }
-        out.gemv(-1.0, &self.kbar, &x.rows(0, n), 1.0);
-        out.gemv(-1.0, &self.cbar, &x.rows(n, n), 1.0);
+        let (x, o) = (x.as_slice(), out.as_mut_slice());
+        gemv(o, -1.0, &self.kbar, &x[..n], true);
+        gemv(o, -1.0, &self.cbar, &x[n..2 * n], true);
         if nl > 0 {
-            out.gemv(1.0, &self.dq, &x.rows(2 * n, nl), 1.0);
+            gemv(o, 1.0, &self.dq, &x[2 * n..2 * n + nl], true);
         }
         self.mbar.solve_mut(out);
     }
@@ -1281,21 +1309,28 @@ impl OutOfPlane {
         match &st.map {
             Map::Dense { transition, input } => {
                 // x <- Phi x + Gamma g, into a preallocated buffer.
+                // (The products by [`gemv`]: fused, four rows at a time.)
                 if !reuse {
-                    w.gamma_g.gemv(1.0, input, &w.g, 0.0);
+                    gemv(w.gamma_g.as_mut_slice(), 1.0, input, w.g.as_slice(), false);
                 }
-                w.next.gemv(1.0, transition, state, 0.0);
+                gemv(
+                    w.next.as_mut_slice(),
+                    1.0,
+                    transition,
+                    state.as_slice(),
+                    false,
+                );
                 w.next += &w.gamma_g;
                 if let (Some(c), Some(at)) = (correction, &w.accel) {
                     // a = Phi x + Gamma g + Psi1 (dA x + dB g).
                     perturbation(&c.accel, at, state, Some(&w.g), &mut w.dx, &mut w.qa);
-                    w.next.gemv(1.0, &c.psi1, &w.dx, 1.0);
+                    gemv(w.next.as_mut_slice(), 1.0, &c.psi1, w.dx.as_slice(), true);
                     if let Some(psi2) = &c.psi2 {
                         // x <- a + Psi2 dA (a - x).
                         w.delta.copy_from(&w.next);
                         w.delta -= state;
                         perturbation(&c.accel, at, &w.delta, None, &mut w.dx, &mut w.qa);
-                        w.next.gemv(1.0, psi2, &w.dx, 1.0);
+                        gemv(w.next.as_mut_slice(), 1.0, psi2, w.dx.as_slice(), true);
                     }
                 }
             }
@@ -2183,11 +2218,33 @@ fn dense_discretization(ss: &StateSpace, h: f64) -> (DMatrix<f64>, DMatrix<f64>)
     let mut aug = DMatrix::zeros(ns + n, ns + n);
     aug.view_mut((0, 0), (ns, ns)).copy_from(&ah);
     aug.view_mut((0, ns), (ns, n)).copy_from(&(bh / scale));
-    let e = balanced_exp(aug);
-    (
-        e.view((0, 0), (ns, ns)).into_owned(),
-        e.view((0, ns), (ns, n)).into_owned() * scale,
-    )
+    let (phi, gamma) = balanced_exp_augmented(aug, ns);
+    (phi, gamma * scale)
+}
+
+/// exp of the augmented matrix `X = [[P, Q], [0, 0]]` (P the first `ns`
+/// rows and columns) as its blocks (Phi, Gamma), `exp(X) = [[Phi, Gamma],
+/// [0, I]]`: balanced as the whole matrix (its zero rows are left alone:
+/// D = 1 on the inputs), then exponentiated in its block form
+/// ([`exponential_augmented`]): exp(X) = D exp(D^-1 X D) D^-1.
+fn balanced_exp_augmented(mut aug: DMatrix<f64>, ns: usize) -> (DMatrix<f64>, DMatrix<f64>) {
+    let n = aug.ncols() - ns;
+    let d = balance(&mut aug);
+    let (mut phi, mut gamma) = exponential_augmented(
+        &aug.view((0, 0), (ns, ns)).into_owned(),
+        &aug.view((0, ns), (ns, n)).into_owned(),
+    );
+    for j in 0..ns {
+        for i in 0..ns {
+            phi[(i, j)] *= d[i] / d[j];
+        }
+    }
+    for j in 0..n {
+        for i in 0..ns {
+            gamma[(i, j)] *= d[i] / d[ns + j];
+        }
+    }
+    (phi, gamma)
 }
 
 /// One step of x' = A(t) x + b(t) by the fourth-order commutator-free
@@ -2229,25 +2286,10 @@ fn augmented_exp_times(a: DMatrix<f64>, b: &DVector<f64>, x: &DVector<f64>) -> D
     let mut aug = DMatrix::zeros(ns + 1, ns + 1);
     aug.view_mut((0, 0), (ns, ns)).copy_from(&a);
     aug.view_mut((0, ns), (ns, 1)).copy_from(&(b / scale));
-    let e = balanced_exp(aug);
-    let mut next = e.view((0, ns), (ns, 1)).column(0) * scale;
-    next.gemv(1.0, &e.view((0, 0), (ns, ns)), x, 1.0);
+    let (phi, gamma) = balanced_exp_augmented(aug, ns);
+    let mut next = gamma.column(0) * scale;
+    next.gemv(1.0, &phi, x, 1.0);
     next
-}
-
-/// exp(X) through the balancing similarity ([`balance`]):
-/// exp(X) = D exp(D^-1 X D) D^-1, exact in the scaling, and the
-/// exponential of the balanced matrix rounds far less.
-fn balanced_exp(mut x: DMatrix<f64>) -> DMatrix<f64> {
-    let n = x.nrows();
-    let d = balance(&mut x);
-    let mut e = exponential(&x);
-    for i in 0..n {
-        for j in 0..n {
-            e[(i, j)] *= d[i] / d[j];
-        }
-    }
-    e
 }
 
 /// The out-of-plane outputs at a communication point (SI, frame B).
