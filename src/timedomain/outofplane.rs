@@ -1289,14 +1289,19 @@ impl OutOfPlane {
         }
         // A step served within the tolerance at another schedule is
         // corrected to the current one ([`Correction`]); the forces are
-        // then those of the current schedule too.
-        let correction = st.correction.as_deref().filter(|_| st.schedule != *s);
-        if correction.is_some() {
+        // then those of the current schedule too. Without a correction
+        // (order 0, or A singular there) the matrices stay those of the
+        // cached schedule, but the steady forces q_d alpha f_alpha are
+        // still the current schedule's.
+        let moved = st.schedule != *s;
+        let correction = st.correction.as_deref().filter(|_| moved);
+        let current = moved && f.incidence != 0.0 && s.speed > 0.0;
+        if correction.is_some() || current {
             w.prepare(&self.model, s)?;
         }
         let accel = w.accel.take();
-        let f_alpha = match (correction, &accel) {
-            (Some(_), Some(a)) => &a.f_alpha,
+        let f_alpha = match (correction.is_some() || current, &accel) {
+            (true, Some(a)) => &a.f_alpha,
             _ => &st.f_alpha,
         };
         w.forces(&self.model, s, f, f_alpha);
