@@ -244,14 +244,51 @@ impl GridPoint {
 
     /// self += w x (the matrices, not the errors).
     fn add_scaled(&mut self, x: &GridPoint, w: f64) {
-        for c in 0..3 {
-            self.a[c] += &x.a[c] * w;
-            self.out_a[c] += &x.out_a[c] * w;
+        // Element by element, `self += x * w` without a temporary (the
+        // same operations, the same bits).
+        fn add(a: &mut DMatrix<f64>, b: &DMatrix<f64>, w: f64) {
+            for (s, v) in a.as_mut_slice().iter_mut().zip(b.as_slice()) {
+                *s += v * w;
+            }
         }
-        self.d += &x.d * w;
-        self.out_d += &x.out_d * w;
-        self.incidence += &x.incidence * w;
-        self.out_incidence += &x.out_incidence * w;
+        for c in 0..3 {
+            add(&mut self.a[c], &x.a[c], w);
+            add(&mut self.out_a[c], &x.out_a[c], w);
+        }
+        add(&mut self.d, &x.d, w);
+        add(&mut self.out_d, &x.out_d, w);
+        for (s, v) in self.incidence.iter_mut().zip(x.incidence.iter()) {
+            *s += v * w;
+        }
+        for (s, v) in self.out_incidence.iter_mut().zip(x.out_incidence.iter()) {
+            *s += v * w;
+        }
+    }
+
+    /// Whether `self` has the shapes of a point with `n` coordinates and
+    /// `nl` lag states.
+    fn has_shape(&self, n: usize, nl: usize) -> bool {
+        let no = OUTPUTS.len();
+        self.a.iter().all(|m| m.shape() == (n, n))
+            && self.d.shape() == (n, nl)
+            && self.out_a.iter().all(|m| m.shape() == (no, n))
+            && self.out_d.shape() == (no, nl)
+            && self.incidence.len() == n
+            && self.out_incidence.len() == no
+    }
+
+    /// Set to zero (the matrices and the errors), keeping the storage.
+    fn clear(&mut self) {
+        for c in 0..3 {
+            self.a[c].fill(0.0);
+            self.out_a[c].fill(0.0);
+        }
+        self.d.fill(0.0);
+        self.out_d.fill(0.0);
+        self.incidence.fill(0.0);
+        self.out_incidence.fill(0.0);
+        self.fit_error = 0.0;
+        self.output_fit_error = 0.0;
     }
 }
 
@@ -1024,13 +1061,25 @@ impl Database {
     /// Mach (each clamped to the grid): exact at the grid points, linear in
     /// Q between them since R and E are shared.
     pub fn interpolate_point(&self, theta1: f64, phi: f64, mach: f64) -> GridPoint {
+        let mut acc = GridPoint::zeros(self.n, self.lag_states());
+        self.interpolate_point_into(theta1, phi, mach, &mut acc);
+        acc
+    }
+
+    /// [`Database::interpolate_point`] into `acc`, reusing its storage when
+    /// it has the database's shapes (the same operations, the same bits).
+    pub fn interpolate_point_into(&self, theta1: f64, phi: f64, mach: f64, acc: &mut GridPoint) {
         let wt = weights(&self.theta1, theta1);
         let wp = weights(&self.phi, phi);
         let wm = weights(&self.mach, mach);
-        let mut acc = GridPoint::zeros(self.n, self.lag_states());
-        for &(i, a) in &wt {
-            for &(j, b) in &wp {
-                for &(m, c) in &wm {
+        if acc.has_shape(self.n, self.lag_states()) {
+            acc.clear();
+        } else {
+            *acc = GridPoint::zeros(self.n, self.lag_states());
+        }
+        for &(i, a) in wt.as_slice() {
+            for &(j, b) in wp.as_slice() {
+                for &(m, c) in wm.as_slice() {
                     let w = a * b * c;
                     if w != 0.0 {
                         acc.add_scaled(&self.points[self.index(i, j, m)], w);
@@ -1038,7 +1087,6 @@ impl Database {
                 }
             }
         }
-        acc
     }
 
     /// Roger's coefficients at (theta1, phi, Mach), interpolated as
@@ -1410,17 +1458,26 @@ impl Reader<'_> {
 }
 
 /// Linear interpolation weights of `x` on the ascending `grid` (clamped).
-fn weights(grid: &[f64], x: f64) -> Vec<(usize, f64)> {
+fn weights(grid: &[f64], x: f64) -> Weights {
     if grid.len() == 1 || x <= grid[0] {
-        return vec![(0, 1.0)];
+        return Weights([(0, 1.0), (0, 0.0)], 1);
     }
     let last = grid.len() - 1;
     if x >= grid[last] {
-        return vec![(last, 1.0)];
+        return Weights([(last, 1.0), (0, 0.0)], 1);
     }
     let i = grid.partition_point(|&g| g <= x) - 1;
     let s = (x - grid[i]) / (grid[i + 1] - grid[i]);
-    vec![(i, 1.0 - s), (i + 1, s)]
+    Weights([(i, 1.0 - s), (i + 1, s)], 2)
+}
+
+/// One or two (index, weight) pairs of [`weights`], without allocating.
+struct Weights([(usize, f64); 2], usize);
+
+impl Weights {
+    fn as_slice(&self) -> &[(usize, f64)] {
+        &self.0[..self.1]
+    }
 }
 
 /// The disk cache directory: `$FOLDWING_CACHE`, else

@@ -40,7 +40,7 @@
 //!   deflection itself (a stiffness change of order |w|^2 against the
 //!   structure's omega^2 > 4e5 1/s^2) are neglected.
 
-use super::database::Database;
+use super::database::{Database, GridPoint};
 use super::gemv::gemv;
 use super::rational::RationalAero;
 use super::statespace::{
@@ -459,6 +459,69 @@ impl OutOfPlaneModel {
             out_alpha: pt.out_incidence,
             moments: self.mass_moment_rows(s),
         })
+    }
+
+    /// [`Self::accel`] into `acc` (an [`Accel`] of this model at another
+    /// schedule), reusing its storage and the interpolation buffer `pt`
+    /// (filled at the first call): the same operations, the same bits. The
+    /// mass-moment rows are kept when the configuration (theta1, phi) is
+    /// the same bits as `acc`'s. On an error `acc` is left unusable (the
+    /// caller drops it).
+    fn accel_into(
+        &self,
+        s: &Schedule,
+        st: &Structure,
+        pt: &mut Option<GridPoint>,
+        acc: &mut Accel,
+    ) -> Result<(), String> {
+        let db = &self.database;
+        let pt = match pt {
+            Some(p) => {
+                db.interpolate_point_into(s.theta1, s.phi, s.mach(), p);
+                p
+            }
+            None => pt.insert(db.interpolate_point(s.theta1, s.phi, s.mach())),
+        };
+        let b = db.semichord;
+        let (v, rho) = (s.speed, s.density);
+        let qd = 0.5 * rho * v * v;
+        // Elementwise as `X - Y * c` of [`Self::accel`].
+        fn minus(out: &mut DMatrix<f64>, x: &DMatrix<f64>, y: &DMatrix<f64>, c: f64) {
+            for ((o, a), b) in out
+                .as_mut_slice()
+                .iter_mut()
+                .zip(x.as_slice())
+                .zip(y.as_slice())
+            {
+                *o = a - b * c;
+            }
+        }
+        let mut mbar = st.mass.clone();
+        minus(&mut mbar, &st.mass, &pt.a[2], 0.5 * rho * b * b);
+        minus(&mut acc.cbar, &st.damping, &pt.a[1], 0.5 * rho * v * b);
+        minus(&mut acc.kbar, &st.stiffness, &pt.a[0], qd);
+        let lu = mbar.lu();
+        if !lu.is_invertible() {
+            return Err("the aerodynamic apparent mass leaves M singular".into());
+        }
+        acc.mbar = lu;
+        for (o, d) in acc.dq.as_mut_slice().iter_mut().zip(pt.d.as_slice()) {
+            *o = d * qd;
+        }
+        for (o, r) in acc.lag.iter_mut().zip(db.roots.iter()) {
+            *o = r * v / b;
+        }
+        std::mem::swap(&mut acc.f_alpha, &mut pt.incidence);
+        std::mem::swap(&mut acc.out_a, &mut pt.out_a);
+        std::mem::swap(&mut acc.out_d, &mut pt.out_d);
+        std::mem::swap(&mut acc.out_alpha, &mut pt.out_incidence);
+        let same_cfg = acc.schedule.theta1.to_bits() == s.theta1.to_bits()
+            && acc.schedule.phi.to_bits() == s.phi.to_bits();
+        if !same_cfg {
+            acc.moments = self.mass_moment_rows(s);
+        }
+        acc.schedule = *s;
+        Ok(())
     }
 
     /// Rows of int rho w, int x rho w, int y rho w over q at the
@@ -974,6 +1037,8 @@ struct Work {
     /// the last corrected step's schedule (functions of their keys).
     structure: Option<((f64, f64), Structure)>,
     accel: Option<Accel>,
+    /// The interpolation buffer of [`OutOfPlaneModel::accel_into`].
+    point: Option<GridPoint>,
     /// dA x + dB g of a corrected step (states - n), q'' at one schedule (n).
     dx: DVector<f64>,
     qa: DVector<f64>,
@@ -1033,7 +1098,20 @@ impl Work {
         }
         if self.accel.as_ref().is_none_or(|a| a.schedule != *s) {
             let st = &self.structure.as_ref().expect("just set").1;
-            self.accel = Some(model.accel(s, st)?);
+            // Updated in place (no allocation but Mbar's LU), or formed
+            // at the first schedule.
+            let (n, nl) = (model.coordinates(), model.database.lag_states());
+            match self
+                .accel
+                .take()
+                .filter(|a| a.dq.shape() == (n, nl) && a.lag.len() == nl)
+            {
+                Some(mut a) => {
+                    model.accel_into(s, st, &mut self.point, &mut a)?;
+                    self.accel = Some(a);
+                }
+                None => self.accel = Some(model.accel(s, st)?),
+            }
         }
         Ok(())
     }
@@ -1051,6 +1129,7 @@ impl Work {
             cv: None,
             structure: None,
             accel: None,
+            point: None,
             dx: DVector::zeros(ns - n),
             qa: DVector::zeros(n),
             delta: DVector::zeros(ns),
