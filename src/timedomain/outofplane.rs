@@ -2017,7 +2017,6 @@ impl OutOfPlane {
             // evaluated directly.
             let w = &mut self.work;
             w.prepare(&self.model, s)?;
-            let at = w.accel.as_ref().expect("prepared");
             // Read output by output, at the same point: the last values
             // serve while the state, schedule and forcing repeat bit for
             // bit (the state compared as stored, with its step).
@@ -2031,7 +2030,12 @@ impl OutOfPlane {
                     return Ok(Outputs::from_array(*y));
                 }
             }
-            forces_into(&self.model, s, f, &at.f_alpha, &mut w.g);
+            // The forces as the step formed them (the inertial forces kept
+            // while the configuration and forcing repeat: the same bits).
+            let at = w.accel.take().expect("prepared");
+            w.forces(&self.model, s, f, &at.f_alpha);
+            w.accel = Some(at);
+            let at = w.accel.as_ref().expect("prepared");
             let x = match self.step.as_deref().map(|st| &st.map) {
                 Some(Map::Modal { basis, .. }) => {
                     w.xs.gemv(1.0, basis, &self.state, 0.0);
