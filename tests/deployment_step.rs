@@ -241,9 +241,10 @@ fn on_the_stiff_coarse_model_the_step_about_the_end_converges_and_is_closest() {
     }
 }
 
-/// The outputs of a deployment through the model trait at step h, every
-/// 10 ms (tip.deflection, aero.lift).
-fn deployment(step: i32, h: f64) -> Vec<[f64; 2]> {
+/// The coarse model's wing in flight (V = 200 m/s, rho = 1.1 kg/m3,
+/// alpha = 0.02) with `aeroelastic.deployment_step` `step` and whatever
+/// else `more` sets, initialized.
+fn wing(step: i32, more: impl FnOnce(&mut FoldingWing)) -> FoldingWing {
     let mut m = FoldingWing::instantiate(&InstantiateContext::default())
         .unwrap()
         .with_model(model());
@@ -251,8 +252,15 @@ fn deployment(step: i32, h: f64) -> Vec<[f64; 2]> {
     m.set_real(vr::V, 200.0);
     m.set_real(vr::RHO, 1.1);
     m.set_real(vr::ALPHA, 0.02);
-    m.set_real(vr::SCHEDULE_TOLERANCE, 0.0);
+    more(&mut m);
     m.exit_initialization(&mut VecLogger::default()).unwrap();
+    m
+}
+
+/// The outputs of a deployment through the model trait at step h, every
+/// 10 ms (tip.deflection, aero.lift).
+fn deployment(step: i32, h: f64) -> Vec<[f64; 2]> {
+    let mut m = wing(step, |m| m.set_real(vr::SCHEDULE_TOLERANCE, 0.0));
     let per = (0.01 / h).round() as usize;
     let mut out = Vec::new();
     for i in 0..(0.2 / h).round() as usize {
@@ -311,17 +319,7 @@ fn an_out_of_range_deployment_step_is_refused_by_name_through_the_c_api() {
 /// instance, and the form is part of the state.
 #[test]
 fn a_state_saved_during_the_deployment_continues_bit_for_bit() {
-    let make = |step: i32| {
-        let mut m = FoldingWing::instantiate(&InstantiateContext::default())
-            .unwrap()
-            .with_model(model());
-        m.set_integer(vr::DEPLOYMENT_STEP, step);
-        m.set_real(vr::V, 200.0);
-        m.set_real(vr::RHO, 1.1);
-        m.set_real(vr::ALPHA, 0.02);
-        m.exit_initialization(&mut VecLogger::default()).unwrap();
-        m
-    };
+    let make = |step: i32| wing(step, |_| {});
     let h = 1e-3;
     let mut a = make(3);
     for i in 0..90 {

@@ -659,6 +659,18 @@ fn shipped_model() -> Option<OutOfPlaneModel> {
     Some(OutOfPlaneModel::new(st, Arc::new(db)).unwrap())
 }
 
+/// `bench_fmu`'s deployed case: the locked wing at V = 250 m/s, rho =
+/// 1.1 kg/m3, a = 340.29 m/s.
+fn bench_schedule(p: &Params) -> Schedule {
+    Schedule {
+        theta1: p.lock_theta1,
+        phi: p.lock_phi,
+        speed: 250.0,
+        density: 1.1,
+        sound_speed: 340.29,
+    }
+}
+
 /// On the shipped database at the deployed schedule (V = 250 m/s,
 /// rho = 1.1 kg/m3, 1 ms, `bench_fmu`'s case): the Taylor-16 exponential
 /// agrees with nalgebra's Padé exponential, and the real modal form, with
@@ -671,13 +683,7 @@ fn on_the_shipped_database_the_modal_form_reproduces_the_pade_exponential() {
         return;
     };
     let p = Params::default();
-    let s = Schedule {
-        theta1: p.lock_theta1,
-        phi: p.lock_phi,
-        speed: 250.0,
-        density: 1.1,
-        sound_speed: 340.29,
-    };
+    let s = bench_schedule(&p);
     let (ss, _) = mdl.state_space(&s).unwrap();
     let (n, h) = (ss.len(), 1e-3);
     let mut ab = &ss.a * h;
@@ -723,13 +729,7 @@ fn on_the_shipped_database_the_augmented_exponential_matches_pade() {
         return;
     };
     let p = Params::default();
-    let s = Schedule {
-        theta1: p.lock_theta1,
-        phi: p.lock_phi,
-        speed: 250.0,
-        density: 1.1,
-        sound_speed: 340.29,
-    };
+    let s = bench_schedule(&p);
     for (m, f) in [(0, 0), (10, 0), (10, 4)] {
         let mdl =
             OutOfPlaneModel::reduced_folded(full.structure.clone(), full.database.clone(), m, f)
@@ -893,13 +893,7 @@ fn the_modal_step_is_corrected_as_the_dense_one() {
         return;
     };
     let p = Params::default();
-    let s0 = Schedule {
-        theta1: p.lock_theta1,
-        phi: p.lock_phi,
-        speed: 250.0,
-        density: 1.1,
-        sound_speed: 340.29,
-    };
+    let s0 = bench_schedule(&p);
     let f = Forcing {
         incidence: 0.02,
         specific_force_z: 500.0,
@@ -962,13 +956,7 @@ fn settled_blocks_skip_bit_for_bit(m: Arc<OutOfPlaneModel>) {
     use foldingwing::structure::PlateId;
     use foldingwing::timedomain::outofplane::{Forcing, OutOfPlane, MODAL_AFTER};
     let p = Params::default();
-    let s = Schedule {
-        theta1: p.lock_theta1,
-        phi: p.lock_phi,
-        speed: 250.0,
-        density: 1.1,
-        sound_speed: 340.29,
-    };
+    let s = bench_schedule(&p);
     let f = Forcing {
         incidence: 0.02,
         specific_force_z: 50.0,
