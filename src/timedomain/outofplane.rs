@@ -957,11 +957,24 @@ fn perturbation(
     dx: &mut DVector<f64>,
     qa: &mut DVector<f64>,
 ) {
+    perturbation_with(at0, at, x, (g, g), dx, qa);
+}
+
+/// [`perturbation`] with forces of their own at either schedule:
+/// `dx = (A x + B g) - (A0 x + B0 g0)` for `(g, g0)`.
+fn perturbation_with(
+    at0: &Accel,
+    at: &Accel,
+    x: &DVector<f64>,
+    (g, g0): (Option<&DVector<f64>>, Option<&DVector<f64>>),
+    dx: &mut DVector<f64>,
+    qa: &mut DVector<f64>,
+) {
     let n = at.kbar.nrows();
     let nl = at.lag.len();
     at.apply(x, g, qa);
     dx.rows_mut(0, n).copy_from(qa);
-    at0.apply(x, g, qa);
+    at0.apply(x, g0, qa);
     dx.rows_mut(0, n).axpy(-1.0, qa, 1.0);
     for j in 0..nl {
         dx[n + j] = (at.lag[j] - at0.lag[j]) * x[2 * n + j];
@@ -1671,23 +1684,23 @@ impl OutOfPlane {
             // (A singular A_e, or a modal step at the same schedule.)
             return self.advance(h, mid.0, mid.1);
         };
-        let n = self.model.coordinates();
-        let nl = c.accel.lag.len();
         let w = &mut self.work;
         w.prepare(&self.model, s0)?;
         let a0 = w.accel.as_ref().expect("prepared");
         let x = &self.state;
-        let n0 = self.model.coordinates();
-        let (mut g0, mut ge) = (DVector::zeros(n0), DVector::zeros(n0));
+        let n = self.model.coordinates();
+        let (mut g0, mut ge) = (DVector::zeros(n), DVector::zeros(n));
         forces_into(&self.model, s0, f0, &a0.f_alpha, &mut g0);
         forces_into(&self.model, se, fe, &st.f_alpha, &mut ge);
-        a0.apply(x, Some(&g0), &mut w.qa);
-        w.dx.rows_mut(0, n).copy_from(&w.qa);
-        c.accel.apply(x, Some(&ge), &mut w.qa);
-        w.dx.rows_mut(0, n).axpy(-1.0, &w.qa, 1.0);
-        for j in 0..nl {
-            w.dx[n + j] = (a0.lag[j] - c.accel.lag[j]) * x[2 * n + j];
-        }
+        // d(0) = r(0) - B_e g_e.
+        perturbation_with(
+            &c.accel,
+            a0,
+            x,
+            (Some(&g0), Some(&ge)),
+            &mut w.dx,
+            &mut w.qa,
+        );
         w.next.gemv(1.0, transition, x, 0.0);
         w.next.gemv(1.0, input, &ge, 1.0);
         let base = w.next.clone();
@@ -1700,16 +1713,17 @@ impl OutOfPlane {
             let xm = (x + &w.next) * 0.5;
             let st_m = self.model.structure_at(sm.theta1, sm.phi)?;
             let am = self.model.accel(sm, &st_m)?;
-            let mut gm = DVector::zeros(n0);
+            let mut gm = DVector::zeros(n);
             forces_into(&self.model, sm, fm, &am.f_alpha, &mut gm);
             let mut dm = DVector::zeros(w.dx.len());
-            am.apply(&xm, Some(&gm), &mut w.qa);
-            dm.rows_mut(0, n).copy_from(&w.qa);
-            c.accel.apply(&xm, Some(&ge), &mut w.qa);
-            dm.rows_mut(0, n).axpy(-1.0, &w.qa, 1.0);
-            for j in 0..nl {
-                dm[n + j] = (am.lag[j] - c.accel.lag[j]) * xm[2 * n + j];
-            }
+            perturbation_with(
+                &c.accel,
+                &am,
+                &xm,
+                (Some(&gm), Some(&ge)),
+                &mut dm,
+                &mut w.qa,
+            );
             // (Psi1 - 3 Psi2 + 2 Psi3) d0 + 4 (Psi2 - Psi3) dm.
             w.next.copy_from(&base);
             w.next.gemv(1.0, &c.psi1, &w.dx, 1.0);
