@@ -1099,6 +1099,21 @@ struct Work {
     /// generation `dg_maps` (reused when both repeat).
     dg_of: DVector<f64>,
     dg_maps: Option<u64>,
+    /// The forces at the start, the end and the middle of a step of
+    /// [`OutOfPlane::advance_about_end`] (n each).
+    g0: DVector<f64>,
+    ge: DVector<f64>,
+    gm: DVector<f64>,
+    /// Its predicted x(h/2) (states) and d(h/2), then 4 d(h/2) - 2 d(0)
+    /// (states - n).
+    xm: DVector<f64>,
+    dm: DVector<f64>,
+    /// The structure (its (theta1, phi) bits) and the rows of q'' at its
+    /// middle schedule, apart from `structure` and `accel` (the start's)
+    /// and from the model's cache (the end's, which the output maps ask
+    /// for next): functions of their keys.
+    mid_structure: Option<((u64, u64), Structure)>,
+    mid_accel: Option<Accel>,
 }
 
 impl Work {
@@ -1162,6 +1177,13 @@ impl Work {
             block_cv: (0, 0),
             dg_of: DVector::zeros(n),
             dg_maps: None,
+            g0: DVector::zeros(n),
+            ge: DVector::zeros(n),
+            gm: DVector::zeros(n),
+            xm: DVector::zeros(ns),
+            dm: DVector::zeros(ns - n),
+            mid_structure: None,
+            mid_accel: None,
         }
     }
 
@@ -1665,14 +1687,28 @@ impl OutOfPlane {
                     .is_some_and(|c| c.psi2.is_some() && (want < 3 || c.psi3.is_some()))
         });
         if !reuse {
-            let x = self.x();
+            // (The state is x already unless the cached step is modal.)
+            let x = self.is_modal().then(|| self.x());
             let order = self.order;
             self.order = want;
             let made = self.discretize(h, se, false);
             self.order = order;
             let (step, _) = made?;
-            self.state = x;
-            self.step = Some(Box::new(step));
+            if let Some(x) = x {
+                self.state = x;
+            }
+            let old = self.step.replace(Box::new(step));
+            // The step replaced was, while the wing moves, the previous
+            // one's, about its end: this step's start. Its rows of q''
+            // there (from [`OutOfPlaneModel::accel`], the same bits as
+            // [`Work::prepare`]'s) serve as the start's, without the
+            // structure's eigenproblem and the interpolation again.
+            if let Some(c) = old.and_then(|st| st.correction) {
+                let w = &mut self.work;
+                if c.accel.schedule == *s0 && w.accel.as_ref().is_none_or(|a| a.schedule != *s0) {
+                    w.accel = Some(c.accel);
+                }
+            }
             self.generation.0 += 1;
             self.recomputed += 1;
             self.work.gamma_valid = false;
@@ -1685,52 +1721,78 @@ impl OutOfPlane {
             return self.advance(h, mid.0, mid.1);
         };
         let w = &mut self.work;
-        w.prepare(&self.model, s0)?;
+        if w.accel.as_ref().is_none_or(|a| a.schedule != *s0) {
+            w.prepare(&self.model, s0)?;
+        }
         let a0 = w.accel.as_ref().expect("prepared");
         let x = &self.state;
-        let n = self.model.coordinates();
-        let (mut g0, mut ge) = (DVector::zeros(n), DVector::zeros(n));
-        forces_into(&self.model, s0, f0, &a0.f_alpha, &mut g0);
-        forces_into(&self.model, se, fe, &st.f_alpha, &mut ge);
+        forces_into(&self.model, s0, f0, &a0.f_alpha, &mut w.g0);
+        forces_into(&self.model, se, fe, &st.f_alpha, &mut w.ge);
         // d(0) = r(0) - B_e g_e.
         perturbation_with(
             &c.accel,
             a0,
             x,
-            (Some(&g0), Some(&ge)),
+            (Some(&w.g0), Some(&w.ge)),
             &mut w.dx,
             &mut w.qa,
         );
-        w.next.gemv(1.0, transition, x, 0.0);
-        w.next.gemv(1.0, input, &ge, 1.0);
-        let base = w.next.clone();
-        w.next.gemv(1.0, &c.psi1, &w.dx, 1.0);
+        // The linear form, x(h) = Phi_e x + Gamma_e g_e + (Psi1 - Psi2) d(0)
+        // (the products by [`gemv`], as in [`Self::advance`]).
+        let next = w.next.as_mut_slice();
+        gemv(next, 1.0, transition, x.as_slice(), false);
+        gemv(next, 1.0, input, w.ge.as_slice(), true);
+        gemv(next, 1.0, &c.psi1, w.dx.as_slice(), true);
         if let Some(psi2) = &c.psi2 {
-            w.next.gemv(-1.0, psi2, &w.dx, 1.0);
+            gemv(next, -1.0, psi2, w.dx.as_slice(), true);
         }
         if let (Some((sm, fm)), Some(psi2), Some(psi3)) = (middle, &c.psi2, &c.psi3) {
             // d(h/2) at the predicted x(h/2) = (x + linear x(h)) / 2.
-            let xm = (x + &w.next) * 0.5;
-            let st_m = self.model.structure_at(sm.theta1, sm.phi)?;
-            let am = self.model.accel(sm, &st_m)?;
-            let mut gm = DVector::zeros(n);
-            forces_into(&self.model, sm, fm, &am.f_alpha, &mut gm);
-            let mut dm = DVector::zeros(w.dx.len());
+            for ((m, a), b) in w.xm.iter_mut().zip(x.iter()).zip(w.next.iter()) {
+                *m = (a + b) * 0.5;
+            }
+            // The structure and the rows of q'' there, in place (not
+            // through the model's cache: it keeps the end's).
+            let key = (sm.theta1.to_bits(), sm.phi.to_bits());
+            if w.mid_structure.as_ref().is_none_or(|(k, _)| *k != key) {
+                w.mid_structure = None;
+                let st_m = self.model.structure_uncached(sm.theta1, sm.phi)?;
+                w.mid_structure = Some((key, st_m));
+            }
+            let st_m = &w.mid_structure.as_ref().expect("just set").1;
+            if w.mid_accel.as_ref().is_none_or(|a| a.schedule != *sm) {
+                let (n, nl) = (self.model.coordinates(), self.model.database.lag_states());
+                match w
+                    .mid_accel
+                    .take()
+                    .filter(|a| a.dq.shape() == (n, nl) && a.lag.len() == nl)
+                {
+                    Some(mut a) => {
+                        self.model.accel_into(sm, st_m, &mut w.point, &mut a)?;
+                        w.mid_accel = Some(a);
+                    }
+                    None => w.mid_accel = Some(self.model.accel(sm, st_m)?),
+                }
+            }
+            let am = w.mid_accel.as_ref().expect("just set");
+            forces_into(&self.model, sm, fm, &am.f_alpha, &mut w.gm);
             perturbation_with(
                 &c.accel,
-                &am,
-                &xm,
-                (Some(&gm), Some(&ge)),
-                &mut dm,
+                am,
+                &w.xm,
+                (Some(&w.gm), Some(&w.ge)),
+                &mut w.dm,
                 &mut w.qa,
             );
-            // (Psi1 - 3 Psi2 + 2 Psi3) d0 + 4 (Psi2 - Psi3) dm.
-            w.next.copy_from(&base);
-            w.next.gemv(1.0, &c.psi1, &w.dx, 1.0);
-            w.next.gemv(-3.0, psi2, &w.dx, 1.0);
-            w.next.gemv(2.0, psi3, &w.dx, 1.0);
-            w.next.gemv(4.0, psi2, &dm, 1.0);
-            w.next.gemv(-4.0, psi3, &dm, 1.0);
+            // (Psi1 - 3 Psi2 + 2 Psi3) d0 + 4 (Psi2 - Psi3) dm is the
+            // linear form's (Psi1 - Psi2) d0 plus (Psi2 - Psi3) (4 dm - 2 d0):
+            // two products more, not five.
+            for (m, d) in w.dm.iter_mut().zip(w.dx.iter()) {
+                *m = 4.0 * *m - 2.0 * d;
+            }
+            let next = w.next.as_mut_slice();
+            gemv(next, 1.0, psi2, w.dm.as_slice(), true);
+            gemv(next, -1.0, psi3, w.dm.as_slice(), true);
         }
         if !w.next.iter().all(|v| v.is_finite()) {
             return Err("the out-of-plane state is no longer finite".into());
