@@ -1687,6 +1687,26 @@ impl OutOfPlane {
                     .is_some_and(|c| c.psi2.is_some() && (want < 3 || c.psi3.is_some()))
         });
         if !reuse {
+            // The step about to be replaced was, while the wing moves, the
+            // previous one, about its end: this step's start. Its rows of
+            // q'' there (from [`OutOfPlaneModel::accel`], the same bits as
+            // [`Work::prepare`]'s) serve as the start's when the schedule
+            // is the same (below); where only V or rho moved in between,
+            // the start's are formed now, before the discretization, while
+            // the model's structure cache still holds that configuration
+            // (it holds the end's after): no eigenproblem, and the end's
+            // structure stays cached for the output maps.
+            let at_start = |a: &Accel| a.schedule == *s0;
+            let w = &mut self.work;
+            let recycle = self
+                .step
+                .as_ref()
+                .and_then(|st| st.correction.as_ref())
+                .is_some_and(|c| at_start(&c.accel));
+            if !recycle && !w.accel.as_ref().is_some_and(at_start) {
+                // (An error is reported below, where they are needed.)
+                let _ = w.prepare(&self.model, s0);
+            }
             // (The state is x already unless the cached step is modal.)
             let x = self.is_modal().then(|| self.x());
             let order = self.order;
@@ -1698,14 +1718,9 @@ impl OutOfPlane {
                 self.state = x;
             }
             let old = self.step.replace(Box::new(step));
-            // The step replaced was, while the wing moves, the previous
-            // one's, about its end: this step's start. Its rows of q''
-            // there (from [`OutOfPlaneModel::accel`], the same bits as
-            // [`Work::prepare`]'s) serve as the start's, without the
-            // structure's eigenproblem and the interpolation again.
             if let Some(c) = old.and_then(|st| st.correction) {
                 let w = &mut self.work;
-                if c.accel.schedule == *s0 && w.accel.as_ref().is_none_or(|a| a.schedule != *s0) {
+                if at_start(&c.accel) && !w.accel.as_ref().is_some_and(at_start) {
                     w.accel = Some(c.accel);
                 }
             }
@@ -1721,6 +1736,7 @@ impl OutOfPlane {
             return self.advance(h, mid.0, mid.1);
         };
         let w = &mut self.work;
+        // (Already there unless the step was reused or this is the first.)
         if w.accel.as_ref().is_none_or(|a| a.schedule != *s0) {
             w.prepare(&self.model, s0)?;
         }
