@@ -1652,7 +1652,19 @@ impl OutOfPlane {
     /// with d(s) = r(s) - B_e g_e and Psi3 = int_0^h exp(A_e (h - s))
     /// (s/h)^2 ds: beyond second order where the modes are resolved
     /// (tests/deployment_step: error ratios 4.6 to 8 per halving), the
-    /// stiff modes as with the linear form.
+    /// stiff modes as with the linear form. Computed as the linear form's
+    /// x(h) (needed for x(h/2) anyway) plus
+    /// `(Psi2 - Psi3) (4 d(h/2) - 2 d(0))`, the same sum regrouped: four
+    /// products by the Psi (Psi1 and Psi2 on d(0), Psi2 and Psi3 on the
+    /// combination), not seven.
+    ///
+    /// Per step, besides the end's exponential and its correction: the
+    /// start's rows of q'' are those of the step replaced (the previous
+    /// end; formed again, from the structure still cached, only where V or
+    /// rho moved in between), the middle's are updated in place in the
+    /// work space (with its structure: the one eigenproblem of C(phi) per
+    /// step beyond the end's), the products are the project's fused
+    /// [`gemv`], and nothing is allocated but by the discretization.
     pub fn advance_end_quadratic(
         &mut self,
         h: f64,
