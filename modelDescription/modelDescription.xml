@@ -227,7 +227,7 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="aeroelastic.schedule_tolerance" valueReference="129" description="the out-of-plane matrices (exact exponential of the step) are recomputed once theta1 or phi (rad) or, relatively, V, rho or the Mach number have moved by more than this from where they were computed; within it the step is corrected to the current schedule by exponential time differencing (ETD2RK, second order in the step); 0 recomputes at every change (exact schedule, one exponential of 279 x 279 per step while the wing opens or the flight conditions change)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aeroelastic.schedule_tolerance" valueReference="129" description="the out-of-plane matrices (exact exponential of the step) are recomputed once theta1 or phi (rad) or, relatively, V, rho or the Mach number have moved by more than this from where they were computed; within it the step is corrected to the current schedule by exponential time differencing (the state cubic over the step, its rate at both ends from the current matrices); 0 recomputes at every change (exact schedule, one exponential of 279 x 279 per step while the wing opens or the flight conditions change)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="0.1" start="0.03"/>
     </ScalarVariable>
     <!-- index 43 -->

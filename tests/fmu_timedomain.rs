@@ -878,6 +878,91 @@ fn the_corrected_step_follows_the_exact_exponential_at_the_moving_schedule() {
     assert!(worst(&errors[2]) < worst(&errors[1]) && worst(&errors[1]) < worst(&errors[0]));
 }
 
+/// On the shipped database reduced to 10 modes (`bench_fmu`'s case: V =
+/// 250 + 20 sin(4 pi t) m/s, rho = 1.1 (1 - 0.05 t), 200 steps of 1 ms,
+/// tolerance 0.03, from rest: the transient of the forcing's onset), the
+/// cubic correction (the default order) follows the exact exponential at
+/// each step's own schedule (tolerance 0, an independent path that never
+/// evaluates a correction) to 1e-5 of the range on tip.deflection and
+/// aero.lift and 1e-4 on alpha1, and is at least 10 times closer on all
+/// three than ETD2RK's linear form (measured: cubic 3.1e-6, 3.8e-6,
+/// alpha1 5.3e-5; ETD2RK 1.3e-4, 1.2e-4, 7.7e-4). The state turns by some
+/// 0.8 rad per step in the flutter mode
+/// there, where a linear form of x(s) misses theta^2 / 8 of dA x and a
+/// cubic one theta^4 / 384.
+#[test]
+fn the_cubic_correction_follows_the_exact_exponential_on_the_shipped_model() {
+    use foldingwing::timedomain::outofplane::{Forcing, OutOfPlane, CUBIC};
+    let Some(dir) = common::aero_resources() else {
+        return;
+    };
+    let db = Database::read(&dir.join(foldingwing::timedomain::database::FILE_NAME)).unwrap();
+    let p = Params::default();
+    let st = WingStructure::new(&p, &WingOptions::default()).unwrap();
+    let m = Arc::new(OutOfPlaneModel::reduced(st, Arc::new(db), 10).unwrap());
+    let s0 = bench_schedule(&p);
+    let f = Forcing {
+        incidence: 0.02,
+        specific_force_z: 500.0,
+        ..Forcing::default()
+    };
+    let h = 1e-3;
+    let schedule = |i: usize| {
+        let t = i as f64 * h;
+        Schedule {
+            speed: 250.0 + 20.0 * (2.0 * PI * 2.0 * t).sin(),
+            density: 1.1 * (1.0 - 0.05 * t),
+            ..s0
+        }
+    };
+    let run = |tolerance: f64, order: u8| {
+        let mut o = OutOfPlane::new(m.clone());
+        assert_eq!(o.order, CUBIC, "the default");
+        o.tolerance = tolerance;
+        o.order = order;
+        let mut y = [Vec::new(), Vec::new(), Vec::new()];
+        for i in 1..=200 {
+            let s = schedule(i);
+            o.advance(h, &s, &f).unwrap();
+            let out = o.outputs(&s, &f).unwrap();
+            for (v, x) in y
+                .iter_mut()
+                .zip([out.tip_deflection, out.aero_lift, out.alpha1])
+            {
+                v.push(x);
+            }
+        }
+        (o.recomputed, y)
+    };
+    let (count, exact) = run(0.0, CUBIC);
+    assert_eq!(count, 200, "a new exponential every step");
+    let err = |a: &[f64], b: &[f64]| {
+        let range = b.iter().fold(0.0f64, |r, x| r.max(x.abs()));
+        a.iter()
+            .zip(b)
+            .fold(0.0f64, |e, (x, y)| e.max((x - y).abs()))
+            / range
+    };
+    let errors = |y: &[Vec<f64>; 3]| -> [f64; 3] { std::array::from_fn(|k| err(&y[k], &exact[k])) };
+    let (count, cubic) = run(0.03, CUBIC);
+    assert!(count < 10, "{count} exponentials");
+    let (_, linear) = run(0.03, 2);
+    let (c, l) = (errors(&cubic), errors(&linear));
+    println!(
+        "cubic: tip {:.1e}, lift {:.1e}, alpha1 {:.1e}",
+        c[0], c[1], c[2]
+    );
+    println!(
+        "ETD2RK: tip {:.1e}, lift {:.1e}, alpha1 {:.1e}",
+        l[0], l[1], l[2]
+    );
+    assert!(c[0] < 1e-5 && c[1] < 1e-5 && c[2] < 1e-4, "cubic {c:?}");
+    assert!(
+        (0..3).all(|k| c[k] * 10.0 < l[k]),
+        "cubic {c:?}, ETD2RK {l:?}"
+    );
+}
+
 /// The correction of a modal step (in its coordinates) is that of the
 /// dense step (the shipped database, deployed, 250 m/s): the same 300 steps of a moving schedule after 503 at s0,
 /// once with s0 exactly (the step turns modal) and once with V off by one

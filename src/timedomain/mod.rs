@@ -5,6 +5,7 @@
 pub mod database;
 pub mod flutter_table;
 pub mod gemv;
+pub mod lu;
 pub mod minstate;
 pub mod outofplane;
 pub mod rational;

@@ -24,7 +24,9 @@
 //! on how a span of constant coefficients is cut into steps. The pair is
 //! cached and recomputed only when h or the schedule changes beyond the
 //! schedule tolerance; within it the step is corrected to the current
-//! schedule by exponential time differencing ([`Correction`], ETD2RK).
+//! schedule by exponential time differencing ([`Correction`]: by default
+//! the state over the step is a cubic Hermite form, [`CUBIC`]; ETD2RK's
+//! linear one as an option).
 //!
 //! **Forcing** (generalized forces, N or N.m per coordinate):
 //! - the steady incidence alpha: `q_d alpha Q_alpha` with Q_alpha the
@@ -42,6 +44,7 @@
 
 use super::database::{Database, GridPoint};
 use super::gemv::gemv;
+use super::lu::SmallLu;
 use super::rational::RationalAero;
 use super::statespace::{
     assemble_rational, balance, exponential, exponential_augmented, real_modes, RealModes,
@@ -50,8 +53,9 @@ use super::statespace::{
 use crate::model::geometry::Configuration;
 use crate::structure::legendre::gauss_legendre;
 use crate::structure::{PlateId, WingStructure};
-use nalgebra::{DMatrix, DVector, Dyn, Vector3, LU};
+use nalgebra::{DMatrix, DVector, Vector3};
 use num_complex::Complex64;
+use std::cell::RefCell;
 use std::sync::Arc;
 
 /// The Mach band in which the database bridges the doublet lattice and
@@ -442,13 +446,13 @@ impl OutOfPlaneModel {
         let mbar = &st.mass - &pt.a[2] * (0.5 * rho * b * b);
         let cbar = &st.damping - &pt.a[1] * (0.5 * rho * v * b);
         let kbar = &st.stiffness - &pt.a[0] * qd;
-        let lu = mbar.lu();
-        if !lu.is_invertible() {
+        let Some(lu) = SmallLu::new(&mbar) else {
             return Err("the aerodynamic apparent mass leaves M singular".into());
-        }
+        };
         Ok(Accel {
             schedule: *s,
             mbar: lu,
+            work: RefCell::new(vec![0.0; st.mass.nrows()]),
             kbar,
             cbar,
             dq: &pt.d * qd,
@@ -500,10 +504,9 @@ impl OutOfPlaneModel {
         minus(&mut mbar, &st.mass, &pt.a[2], 0.5 * rho * b * b);
         minus(&mut acc.cbar, &st.damping, &pt.a[1], 0.5 * rho * v * b);
         minus(&mut acc.kbar, &st.stiffness, &pt.a[0], qd);
-        let lu = mbar.lu();
-        if !lu.is_invertible() {
+        let Some(lu) = SmallLu::new(&mbar) else {
             return Err("the aerodynamic apparent mass leaves M singular".into());
-        }
+        };
         acc.mbar = lu;
         for (o, d) in acc.dq.as_mut_slice().iter_mut().zip(pt.d.as_slice()) {
             *o = d * qd;
@@ -723,8 +726,10 @@ struct Step {
 #[derive(Clone, Debug)]
 struct Accel {
     schedule: Schedule,
-    /// LU of Mbar = M - rho b^2 / 2 A2.
-    mbar: LU<f64, Dyn, Dyn>,
+    /// LU of Mbar = M - rho b^2 / 2 A2 ([`SmallLu`]).
+    mbar: SmallLu,
+    /// Work space of its solve in [`Self::apply`] (n; not state).
+    work: RefCell<Vec<f64>>,
     /// Kbar = K - q_d A0, Cbar = C - rho V b / 2 A1.
     kbar: DMatrix<f64>,
     cbar: DMatrix<f64>,
@@ -760,7 +765,7 @@ impl Accel {
         if nl > 0 {
             gemv(o, 1.0, &self.dq, &x[2 * n..2 * n + nl], true);
         }
-        self.mbar.solve_mut(out);
+        self.mbar.solve_in_place(o, &mut self.work.borrow_mut());
     }
 }
 
@@ -770,9 +775,11 @@ impl Accel {
 /// A0 = A(s0), B0, and the current A = A0 + dA, B = B0 + dB, the step is
 /// `a = Phi x + Gamma g + Psi1 N(x)`, `x <- a + Psi2 dA (a - x)` with
 /// `N(x) = dA x + dB g`, `Psi1 = int_0^h exp(A0 s) ds` and
-/// `Psi2 = int_0^h exp(A0 (h - s)) s / h ds`. dA x and dB g are nonzero
+/// `Psi2 = int_0^h exp(A0 (h - s)) s / h ds`; with order [`CUBIC`] (the
+/// default) the state over the step is cubic instead of linear
+/// ([`cubic_correction`], Psi3 and Psi4). dA x and dB g are nonzero
 /// only in the rows of q'' and of the lags (the lag rates' diagonal), so
-/// only the columns n.. of Psi1 and Psi2 are kept.
+/// only the columns n.. of the Psi are kept.
 #[derive(Clone, Debug)]
 struct Correction {
     accel: Accel,
@@ -781,9 +788,20 @@ struct Correction {
     /// Psi2 = A0^-1 (Psi1 - h I) / h, columns n...
     psi2: Option<DMatrix<f64>>,
     /// Psi3 = int_0^h exp(A0 (h - s)) (s / h)^2 ds = A0^-1 (2 Psi2 - h I) / h,
-    /// columns n.. (only for [`OutOfPlane::advance_end`]'s quadratic form).
+    /// columns n.. (order >= 3: [`OutOfPlane::advance_end`]'s quadratic
+    /// form and the cubic correction).
     psi3: Option<DMatrix<f64>>,
+    /// Psi4 = int_0^h exp(A0 (h - s)) (s / h)^3 ds = A0^-1 (3 Psi3 - h I) / h,
+    /// columns n.., and the lag rows' E (N_L x n, `x_L' = E q' + ..`): the
+    /// cubic correction (order 4, [`CUBIC`]).
+    psi4: Option<DMatrix<f64>>,
+    e: Option<DMatrix<f64>>,
 }
+
+/// The order of [`OutOfPlane::order`] whose correction interpolates the
+/// state over the step by the cubic Hermite form through x(0), x'(0) and
+/// the predicted x(h), x'(h) (see [`OutOfPlane::advance`]).
+pub const CUBIC: u8 = 4;
 
 /// How a step maps the stored state (see [`OutOfPlane::stored_state`]).
 #[derive(Clone, Debug)]
@@ -981,6 +999,96 @@ fn perturbation_with(
     }
 }
 
+/// Work space of [`cubic_correction`].
+#[derive(Clone, Debug)]
+struct CubicWork {
+    /// x'(0) and the predicted x'(h) (states).
+    rate0: DVector<f64>,
+    rate1: DVector<f64>,
+    /// One coefficient of the cubic (states).
+    coef: DVector<f64>,
+    /// dA times it (states - n) and q'' (n).
+    dx: DVector<f64>,
+    qa: DVector<f64>,
+}
+
+impl CubicWork {
+    fn new(n: usize, ns: usize) -> Self {
+        CubicWork {
+            rate0: DVector::zeros(ns),
+            rate1: DVector::zeros(ns),
+            coef: DVector::zeros(ns),
+            dx: DVector::zeros(ns - n),
+            qa: DVector::zeros(n),
+        }
+    }
+}
+
+/// `out = A x + B g` at the schedule of `at`, without forming A: the rows
+/// of q (q'), of q'' ([`Accel::apply`]) and of the lags (`E q' + (r V / b)
+/// x_L`, [`assemble_rational`]).
+fn rate(at: &Accel, e: &DMatrix<f64>, x: &DVector<f64>, g: &DVector<f64>, w: &mut CubicWork) {
+    let n = at.kbar.nrows();
+    let nl = at.lag.len();
+    let out = &mut w.coef;
+    out.rows_mut(0, n).copy_from(&x.rows(n, n));
+    at.apply(x, Some(g), &mut w.qa);
+    out.rows_mut(n, n).copy_from(&w.qa);
+    let o = &mut out.as_mut_slice()[2 * n..];
+    gemv(o, 1.0, e, &x.as_slice()[n..2 * n], false);
+    for j in 0..nl {
+        o[j] += at.lag[j] * x[2 * n + j];
+    }
+}
+
+/// The cubic correction (order [`CUBIC`]) of a step served at another
+/// schedule: with `a` = Phi x + Gamma g + Psi1 N(x) the exponential Euler
+/// prediction of x(h) (as x, in the original coordinates), the state over
+/// the step is taken as the cubic Hermite form through x, x'(0) = A x +
+/// B g, a and x'(h) = A a + B g (A, B the current schedule's), in
+/// tau = s / h: `p(tau) = x + tau d1 + tau^2 d2 + tau^3 d3`, d1 = h x'(0),
+/// d2 = 3 (a - x) - h (2 x'(0) + x'(h)), d3 = 2 (x - a) + h (x'(0) + x'(h));
+/// the variation of constants
+/// `x(h) = Phi x + Gamma g + int_0^h exp(A0 (h - s)) N(x(s)) ds`,
+/// N(x) = dA x + dB g linear, then adds `Psi2 dA d1 + Psi3 dA d2 +
+/// Psi4 dA d3` to `next` (= a on entry, in the stored coordinates, as
+/// are the Psi). ETD2RK's linear form through x and a misses the state's
+/// turn over the step (the flutter mode turns 0.8 rad in 1 ms at the
+/// deployed schedule: theta^2 / 8 of dA x); the cubic form's error is of
+/// fourth order in it (theta^4 / 384).
+#[allow(clippy::too_many_arguments)]
+fn cubic_correction(
+    c: &Correction,
+    at: &Accel,
+    h: f64,
+    x: &DVector<f64>,
+    a: &DVector<f64>,
+    g: &DVector<f64>,
+    w: &mut CubicWork,
+    next: &mut DVector<f64>,
+) {
+    let (Some(psi2), Some(psi3), Some(psi4), Some(e)) = (&c.psi2, &c.psi3, &c.psi4, &c.e) else {
+        return;
+    };
+    rate(at, e, x, g, w);
+    std::mem::swap(&mut w.rate0, &mut w.coef);
+    rate(at, e, a, g, w);
+    std::mem::swap(&mut w.rate1, &mut w.coef);
+    let terms: [(&DMatrix<f64>, [f64; 4]); 3] = [
+        // (Psi_k, coefficients of (x, a, h x'(0), h x'(h))).
+        (psi2, [0.0, 0.0, 1.0, 0.0]),
+        (psi3, [-3.0, 3.0, -2.0, -1.0]),
+        (psi4, [2.0, -2.0, 1.0, 1.0]),
+    ];
+    for (psi, [cx, ca, c0, c1]) in terms {
+        for (i, d) in w.coef.iter_mut().enumerate() {
+            *d = cx * x[i] + ca * a[i] + h * (c0 * w.rate0[i] + c1 * w.rate1[i]);
+        }
+        perturbation(&c.accel, at, &w.coef, None, &mut w.dx, &mut w.qa);
+        gemv(next.as_mut_slice(), 1.0, psi, w.dx.as_slice(), true);
+    }
+}
+
 /// `(e^(lambda h) - 1) / lambda`, accurate for small `lambda h` (h at 0).
 fn phi1(lambda: Complex64, h: f64) -> Complex64 {
     let z = lambda * h;
@@ -1015,10 +1123,14 @@ pub struct OutOfPlane {
     /// ([`Schedule::serves`]; within it the step is corrected, `order`);
     /// 0 by default (recompute at every change).
     pub tolerance: f64,
-    /// Order of the exponential integrator that corrects a dense step
-    /// served within the tolerance ([`Correction`]): 0 freezes the
-    /// schedule (the step of the cached one), 1 exponential Euler, 2
-    /// ETD2RK (the default).
+    /// Order of the exponential integrator that corrects a step served
+    /// within the tolerance ([`Correction`]): 0 freezes the schedule (the
+    /// step of the cached one), 1 exponential Euler, 2 (and 3) ETD2RK, the
+    /// state linear over the step, [`CUBIC`] (the default) the state
+    /// cubic over the step: on the shipped model, V and rho changing at
+    /// every step (`bench_fmu`), 4 to 50 times closer to the exact
+    /// exponential at each step's schedule than ETD2RK for some 30 % more
+    /// time per step (docs/timedomain.md, "Schedule tolerance").
     pub order: u8,
     /// Work space of a step, so that it allocates nothing.
     work: Work,
@@ -1059,6 +1171,8 @@ struct Work {
     delta: DVector<f64>,
     /// x of a corrected modal step (states).
     xs: DVector<f64>,
+    /// Work space of the cubic correction.
+    cubic: CubicWork,
     /// The schedule, forcing, stored state and outputs of the last
     /// corrected step's outputs ([`OutOfPlane::outputs`]).
     last: Option<LastOutputs>,
@@ -1147,6 +1261,7 @@ impl Work {
             qa: DVector::zeros(n),
             delta: DVector::zeros(ns),
             xs: DVector::zeros(ns),
+            cubic: CubicWork::new(n, ns),
             last: None,
             inertial: DVector::zeros(n),
             inertial_of: None,
@@ -1248,7 +1363,7 @@ impl OutOfPlane {
             generation: (0, 0),
             recomputed: 0,
             tolerance: 0.0,
-            order: 2,
+            order: CUBIC,
             work,
         }
     }
@@ -1422,7 +1537,19 @@ impl OutOfPlane {
                     // a = Phi x + Gamma g + Psi1 (dA x + dB g).
                     perturbation(&c.accel, at, state, Some(&w.g), &mut w.dx, &mut w.qa);
                     gemv(w.next.as_mut_slice(), 1.0, &c.psi1, w.dx.as_slice(), true);
-                    if let Some(psi2) = &c.psi2 {
+                    if self.order >= CUBIC && c.psi4.is_some() {
+                        w.delta.copy_from(&w.next);
+                        cubic_correction(
+                            c,
+                            at,
+                            h,
+                            state,
+                            &w.delta,
+                            &w.g,
+                            &mut w.cubic,
+                            &mut w.next,
+                        );
+                    } else if let Some(psi2) = &c.psi2 {
                         // x <- a + Psi2 dA (a - x).
                         w.delta.copy_from(&w.next);
                         w.delta -= state;
@@ -1488,7 +1615,20 @@ impl OutOfPlane {
                     w.xs.gemv(1.0, basis, state, 0.0);
                     perturbation(&c.accel, at, &w.xs, Some(&w.g), &mut w.dx, &mut w.qa);
                     w.next.gemv(1.0, &c.psi1, &w.dx, 1.0);
-                    if let Some(psi2) = &c.psi2 {
+                    if self.order >= CUBIC && c.psi4.is_some() {
+                        // a as x: V a.
+                        w.delta.gemv(1.0, basis, &w.next, 0.0);
+                        cubic_correction(
+                            c,
+                            at,
+                            h,
+                            &w.xs,
+                            &w.delta,
+                            &w.g,
+                            &mut w.cubic,
+                            &mut w.next,
+                        );
+                    } else if let Some(psi2) = &c.psi2 {
                         w.delta.copy_from(&w.next);
                         w.delta -= state;
                         w.xs.gemv(1.0, basis, &w.delta, 0.0);
@@ -1666,8 +1806,10 @@ impl OutOfPlane {
         });
         if !reuse {
             let x = self.x();
+            // (With what `advance` needs too, so that the step is that of
+            // a restore, which discretizes at `order`.)
             let order = self.order;
-            self.order = want;
+            self.order = want.max(order);
             let made = self.discretize(h, se, false);
             self.order = order;
             let (step, _) = made?;
@@ -1780,6 +1922,7 @@ impl OutOfPlane {
                     c.psi1 = &modes.inverse * &c.psi1;
                     c.psi2 = c.psi2.map(|p| &modes.inverse * p);
                     c.psi3 = c.psi3.map(|p| &modes.inverse * p);
+                    c.psi4 = c.psi4.map(|p| &modes.inverse * p);
                     c
                 })
             } else {
@@ -1845,22 +1988,27 @@ impl OutOfPlane {
         if lambda.iter().any(|l| *l == 0.0 || !l.is_finite()) {
             return Ok(None);
         }
-        let lu = a.view((n, 0), (n, n)).into_owned().lu();
-        if !lu.is_invertible() {
+        let Some(lu) = SmallLu::new(&a.view((n, 0), (n, n)).into_owned()) else {
             return Ok(None);
-        }
-        let (a_v, a_l) = (a.view((n, n), (n, n)), a.view((n, 2 * n), (n, nl)));
-        let e = a.view((2 * n, n), (nl, n));
-        let solve = |y: DMatrix<f64>| -> Option<DMatrix<f64>> {
-            let k = y.ncols();
-            let yv = y.rows(0, n);
-            let mut zl = y.rows(2 * n, nl) - e * yv;
+        };
+        let a_v = a.view((n, n), (n, n)).into_owned();
+        let a_l = a.view((n, 2 * n), (n, nl)).into_owned();
+        let e = a.view((2 * n, n), (nl, n)).into_owned();
+        let mut work = vec![0.0; n];
+        let mut solve = |y: DMatrix<f64>| -> Option<DMatrix<f64>> {
+            let yv = y.rows(0, n).into_owned();
+            let mut zl = y.rows(2 * n, nl).into_owned();
+            zl.gemm(-1.0, &e, &yv, 1.0);
             for (j, l) in lambda.iter().enumerate() {
                 zl.row_mut(j).scale_mut(1.0 / l);
             }
-            let rhs = y.rows(n, n) - a_v * yv - a_l * &zl;
-            let zq = lu.solve(&rhs)?;
-            let mut z = DMatrix::zeros(ns, k);
+            let mut zq = y.rows(n, n).into_owned();
+            zq.gemm(-1.0, &a_v, &yv, 1.0);
+            zq.gemm(-1.0, &a_l, &zl, 1.0);
+            for mut c in zq.column_iter_mut() {
+                lu.solve_in_place(c.as_mut_slice(), &mut work);
+            }
+            let mut z = y;
             z.rows_mut(0, n).copy_from(&zq);
             z.rows_mut(n, n).copy_from(&yv);
             z.rows_mut(2 * n, nl).copy_from(&zl);
@@ -1885,19 +2033,29 @@ impl OutOfPlane {
         } else {
             None
         };
-        let psi3 = match &psi2 {
-            Some(p2) if self.order >= 3 => match solve(minus(&(p2 * 2.0), h)) {
-                Some(p) => Some(p / h),
-                None => return Ok(None),
-            },
-            _ => None,
+        // J_k = int_0^h exp(A (h - s)) (s/h)^k ds = A^-1 (k J_(k-1) - h I) / h
+        // (by parts; J_0 = Psi1).
+        let mut next = |pk: &Option<DMatrix<f64>>, k: f64, order: u8| match pk {
+            Some(p) if self.order >= order => solve(minus(&(p * k), h)).map(|p| Some(p / h)),
+            _ => Some(None),
         };
+        let Some(psi3) = next(&psi2, 2.0, 3) else {
+            return Ok(None);
+        };
+        let Some(psi4) = next(&psi3, 3.0, CUBIC) else {
+            return Ok(None);
+        };
+        let e = psi4
+            .as_ref()
+            .map(|_| a.view((2 * n, n), (nl, n)).into_owned());
         let st = self.model.structure_at(s.theta1, s.phi)?;
         Ok(Some(Box::new(Correction {
             accel: self.model.accel(s, &st)?,
             psi1,
             psi2,
             psi3,
+            psi4,
+            e,
         })))
     }
 
