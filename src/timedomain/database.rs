@@ -244,25 +244,39 @@ impl GridPoint {
 
     /// self += w x (the matrices, not the errors).
     fn add_scaled(&mut self, x: &GridPoint, w: f64) {
-        // Element by element, `self += x * w` without a temporary (the
-        // same operations, the same bits).
-        fn add(a: &mut DMatrix<f64>, b: &DMatrix<f64>, w: f64) {
-            for (s, v) in a.as_mut_slice().iter_mut().zip(b.as_slice()) {
-                *s += v * w;
+        self.combine(x, w, |s, v| *s += v);
+    }
+
+    /// self = 0 + w x: the bits of [`Self::clear`] then
+    /// [`Self::add_scaled`] (`0 + y` is `y + 0`, -0 made +0 alike), in one
+    /// pass; the errors zeroed.
+    fn set_scaled(&mut self, x: &GridPoint, w: f64) {
+        self.combine(x, w, |s, v| *s = v + 0.0);
+        self.fit_error = 0.0;
+        self.output_fit_error = 0.0;
+    }
+
+    /// `op(s, v * w)` element by element over the matrices and vectors,
+    /// without a temporary (the same operations, the same bits).
+    fn combine(&mut self, x: &GridPoint, w: f64, op: impl Fn(&mut f64, f64) + Copy) {
+        fn each(a: &mut [f64], b: &[f64], w: f64, op: impl Fn(&mut f64, f64)) {
+            for (s, v) in a.iter_mut().zip(b) {
+                op(s, v * w);
             }
         }
         for c in 0..3 {
-            add(&mut self.a[c], &x.a[c], w);
-            add(&mut self.out_a[c], &x.out_a[c], w);
+            each(self.a[c].as_mut_slice(), x.a[c].as_slice(), w, op);
+            each(self.out_a[c].as_mut_slice(), x.out_a[c].as_slice(), w, op);
         }
-        add(&mut self.d, &x.d, w);
-        add(&mut self.out_d, &x.out_d, w);
-        for (s, v) in self.incidence.iter_mut().zip(x.incidence.iter()) {
-            *s += v * w;
-        }
-        for (s, v) in self.out_incidence.iter_mut().zip(x.out_incidence.iter()) {
-            *s += v * w;
-        }
+        each(self.d.as_mut_slice(), x.d.as_slice(), w, op);
+        each(self.out_d.as_mut_slice(), x.out_d.as_slice(), w, op);
+        each(self.incidence.as_mut_slice(), x.incidence.as_slice(), w, op);
+        each(
+            self.out_incidence.as_mut_slice(),
+            x.out_incidence.as_slice(),
+            w,
+            op,
+        );
     }
 
     /// Whether `self` has the shapes of a point with `n` coordinates and
@@ -1072,20 +1086,30 @@ impl Database {
         let wt = weights(&self.theta1, theta1);
         let wp = weights(&self.phi, phi);
         let wm = weights(&self.mach, mach);
-        if acc.has_shape(self.n, self.lag_states()) {
-            acc.clear();
-        } else {
+        if !acc.has_shape(self.n, self.lag_states()) {
             *acc = GridPoint::zeros(self.n, self.lag_states());
         }
+        // The first term written over the buffer (as clearing it and
+        // adding: the same bits), the others added.
+        let mut first = true;
         for &(i, a) in wt.as_slice() {
             for &(j, b) in wp.as_slice() {
                 for &(m, c) in wm.as_slice() {
                     let w = a * b * c;
                     if w != 0.0 {
-                        acc.add_scaled(&self.points[self.index(i, j, m)], w);
+                        let p = &self.points[self.index(i, j, m)];
+                        if first {
+                            acc.set_scaled(p, w);
+                            first = false;
+                        } else {
+                            acc.add_scaled(p, w);
+                        }
                     }
                 }
             }
+        }
+        if first {
+            acc.clear();
         }
     }
 

@@ -1,21 +1,24 @@
 //! LU factorization with partial pivoting of the small dense matrices of a
 //! step (Mbar = M - rho b^2 / 2 A2, n x n: 10 to 31 coordinates), solved in
-//! place. nalgebra's `LU::solve_mut` runs its two triangular solves column
-//! by column through generic views: on 10 coordinates one solve took
-//! longer than the three products that form its right-hand side, and a
-//! corrected step needs up to ten. Here the factors are stored row-major
-//! (each row of a triangular sweep is one contiguous dot product) and a
-//! solve is 2 n^2 multiply-adds in a fixed order.
+//! place. nalgebra's `LU::solve_mut` runs its two triangular solves through
+//! generic views: on 10 coordinates one solve took longer than the three
+//! products that form its right-hand side, and a corrected step needs up
+//! to eleven. Here the factors are stored column-major and both sweeps
+//! are column-oriented (`x_i -= l_ij x_j` for all i of column j at once:
+//! independent updates over a contiguous column, not a chain of
+//! dependent sums), 2 n^2 multiply-adds in a fixed order.
 
 use nalgebra::DMatrix;
 
-/// `P A = L U` (L unit lower triangular), the factors in one row-major
-/// array, `perm[i]` the row of A that is row i of P A.
+/// `P A = L U` (L unit lower triangular), both factors in one
+/// column-major array, `perm[i]` the row of A that is row i of P A, and
+/// the reciprocals of U's diagonal.
 #[derive(Clone, Debug)]
 pub struct SmallLu {
     n: usize,
     lu: Vec<f64>,
     perm: Vec<usize>,
+    inv_diag: Vec<f64>,
 }
 
 impl SmallLu {
@@ -24,59 +27,124 @@ impl SmallLu {
     pub fn new(a: &DMatrix<f64>) -> Option<Self> {
         let n = a.nrows();
         assert_eq!(n, a.ncols(), "SmallLu: a square matrix");
-        let mut lu: Vec<f64> = (0..n * n).map(|k| a[(k / n, k % n)]).collect();
+        // (nalgebra's storage is column-major too.)
+        let mut lu = a.as_slice().to_vec();
         let mut perm: Vec<usize> = (0..n).collect();
+        let mut inv_diag = vec![0.0; n];
         for k in 0..n {
             // The largest pivot in column k at or below row k.
+            let col = &lu[k * n..(k + 1) * n];
             let mut p = k;
             for i in k + 1..n {
-                if lu[i * n + k].abs() > lu[p * n + k].abs() {
+                if col[i].abs() > col[p].abs() {
                     p = i;
                 }
             }
-            let pivot = lu[p * n + k];
+            let pivot = col[p];
             if pivot == 0.0 || !pivot.is_finite() {
                 return None;
             }
             if p != k {
                 for j in 0..n {
-                    lu.swap(k * n + j, p * n + j);
+                    lu.swap(j * n + k, j * n + p);
                 }
                 perm.swap(k, p);
             }
-            for i in k + 1..n {
-                let l = lu[i * n + k] / pivot;
-                lu[i * n + k] = l;
-                if l != 0.0 {
-                    for j in k + 1..n {
-                        lu[i * n + j] -= l * lu[k * n + j];
+            let inv = 1.0 / pivot;
+            inv_diag[k] = inv;
+            for v in &mut lu[k * n + k + 1..(k + 1) * n] {
+                *v *= inv;
+            }
+            // The trailing columns: a_ij -= l_ik u_kj.
+            let (head, tail) = lu.split_at_mut((k + 1) * n);
+            let l = &head[k * n + k + 1..(k + 1) * n];
+            for cj in tail.chunks_exact_mut(n) {
+                let u = cj[k];
+                if u != 0.0 {
+                    for (c, &li) in cj[k + 1..].iter_mut().zip(l) {
+                        *c -= li * u;
                     }
                 }
             }
         }
-        Some(SmallLu { n, lu, perm })
+        Some(SmallLu {
+            n,
+            lu,
+            perm,
+            inv_diag,
+        })
+    }
+
+    /// A^-1, from the factors by rows: `L Y = P`, then `U X = Y`, each a
+    /// sequence of row updates `Y_i -= l_ij Y_j` over contiguous rows of n
+    /// (2 n^3 / 3 + n^3 / 2 multiply-adds, vectorized across the
+    /// columns), so that a solve becomes one product by X.
+    pub fn inverse(&self) -> DMatrix<f64> {
+        let n = self.n;
+        // Row-major Y = P I: row i is e_(perm[i]).
+        let mut y = vec![0.0; n * n];
+        for (i, &p) in self.perm.iter().enumerate() {
+            y[i * n + p] = 1.0;
+        }
+        for i in 1..n {
+            let (done, rest) = y.split_at_mut(i * n);
+            let yi = &mut rest[..n];
+            for j in 0..i {
+                let l = self.lu[j * n + i];
+                if l != 0.0 {
+                    for (a, &b) in yi.iter_mut().zip(&done[j * n..(j + 1) * n]) {
+                        *a -= l * b;
+                    }
+                }
+            }
+        }
+        for i in (0..n).rev() {
+            let (head, done) = y.split_at_mut((i + 1) * n);
+            let yi = &mut head[i * n..];
+            for j in i + 1..n {
+                let u = self.lu[j * n + i];
+                if u != 0.0 {
+                    for (a, &b) in yi.iter_mut().zip(&done[(j - i - 1) * n..(j - i) * n]) {
+                        *a -= u * b;
+                    }
+                }
+            }
+            for a in yi.iter_mut() {
+                *a *= self.inv_diag[i];
+            }
+        }
+        DMatrix::from_row_slice(n, n, &y)
     }
 
     /// `x <- A^-1 b`, with `b` given in `x`; `work` (n) is scratch.
     pub fn solve_in_place(&self, x: &mut [f64], work: &mut [f64]) {
         let n = self.n;
         assert!(x.len() == n && work.len() == n, "SmallLu: shapes");
-        // L y = P b.
-        for i in 0..n {
-            let row = &self.lu[i * n..i * n + i];
-            let s: f64 = row.iter().zip(&work[..i]).map(|(l, y)| l * y).sum();
-            work[i] = x[self.perm[i]] - s;
+        for (w, &p) in work.iter_mut().zip(&self.perm) {
+            *w = x[p];
         }
-        // U x = y.
-        for i in (0..n).rev() {
-            let row = &self.lu[i * n..(i + 1) * n];
-            let s: f64 = row[i + 1..]
-                .iter()
-                .zip(&x[i + 1..])
-                .map(|(u, v)| u * v)
-                .sum();
-            x[i] = (work[i] - s) / row[i];
+        // L y = P b, column by column.
+        for j in 0..n {
+            let yj = work[j];
+            if yj != 0.0 {
+                let col = &self.lu[j * n + j + 1..(j + 1) * n];
+                for (w, &l) in work[j + 1..].iter_mut().zip(col) {
+                    *w -= l * yj;
+                }
+            }
         }
+        // U x = y, column by column from the last.
+        for j in (0..n).rev() {
+            let xj = work[j] * self.inv_diag[j];
+            work[j] = xj;
+            if xj != 0.0 {
+                let col = &self.lu[j * n..j * n + j];
+                for (w, &u) in work[..j].iter_mut().zip(col) {
+                    *w -= u * xj;
+                }
+            }
+        }
+        x.copy_from_slice(work);
     }
 }
 
@@ -113,6 +181,26 @@ mod tests {
         }
         let r = &a * nalgebra::DVector::from_vec(x) - nalgebra::DVector::from_vec(b);
         assert!(r.amax() < 1e-12 * a.amax() * scale, "residual {}", r.amax());
+    }
+
+    /// The inverse from the factors times A is the identity to rounding,
+    /// and matches nalgebra's inverse.
+    #[test]
+    fn the_inverse_inverts() {
+        let n = 9;
+        let a = DMatrix::from_fn(n, n, |i, j| {
+            if i == j && i % 4 == 1 {
+                0.0
+            } else {
+                ((i * 7 + j * 3) % 11) as f64 - 5.0 + 0.1 * (i as f64 - j as f64)
+            }
+        });
+        let x = SmallLu::new(&a).expect("invertible").inverse();
+        let id = &x * &a;
+        let e = (id - DMatrix::<f64>::identity(n, n)).amax();
+        assert!(e < 1e-12, "X A - I: {e}");
+        let reference = a.clone().try_inverse().expect("invertible");
+        assert!((&x - &reference).amax() < 1e-12 * reference.amax());
     }
 
     #[test]

@@ -451,7 +451,7 @@ impl OutOfPlaneModel {
         };
         Ok(Accel {
             schedule: *s,
-            mbar: lu,
+            minv: lu.inverse(),
             work: RefCell::new(vec![0.0; st.mass.nrows()]),
             kbar,
             cbar,
@@ -507,7 +507,7 @@ impl OutOfPlaneModel {
         let Some(lu) = SmallLu::new(&mbar) else {
             return Err("the aerodynamic apparent mass leaves M singular".into());
         };
-        acc.mbar = lu;
+        acc.minv = lu.inverse();
         for (o, d) in acc.dq.as_mut_slice().iter_mut().zip(pt.d.as_slice()) {
             *o = d * qd;
         }
@@ -726,9 +726,11 @@ struct Step {
 #[derive(Clone, Debug)]
 struct Accel {
     schedule: Schedule,
-    /// LU of Mbar = M - rho b^2 / 2 A2 ([`SmallLu`]).
-    mbar: SmallLu,
-    /// Work space of its solve in [`Self::apply`] (n; not state).
+    /// Mbar^-1, Mbar = M - rho b^2 / 2 A2, from its [`SmallLu`]: a
+    /// corrected step evaluates q'' up to eleven times per schedule, and
+    /// a product by the inverse costs less than two triangular sweeps.
+    minv: DMatrix<f64>,
+    /// The right-hand side of [`Self::apply`] (n; work space, not state).
     work: RefCell<Vec<f64>>,
     /// Kbar = K - q_d A0, Cbar = C - rho V b / 2 A1.
     kbar: DMatrix<f64>,
@@ -755,17 +757,18 @@ impl Accel {
     fn apply(&self, x: &DVector<f64>, g: Option<&DVector<f64>>, out: &mut DVector<f64>) {
         let n = self.kbar.nrows();
         let nl = self.dq.ncols();
+        let mut r = self.work.borrow_mut();
         match g {
-            Some(g) => out.copy_from(g),
-            None => out.fill(0.0),
+            Some(g) => r.copy_from_slice(g.as_slice()),
+            None => r.fill(0.0),
         }
-        let (x, o) = (x.as_slice(), out.as_mut_slice());
-        gemv(o, -1.0, &self.kbar, &x[..n], true);
-        gemv(o, -1.0, &self.cbar, &x[n..2 * n], true);
+        let x = x.as_slice();
+        gemv(&mut r, -1.0, &self.kbar, &x[..n], true);
+        gemv(&mut r, -1.0, &self.cbar, &x[n..2 * n], true);
         if nl > 0 {
-            gemv(o, 1.0, &self.dq, &x[2 * n..2 * n + nl], true);
+            gemv(&mut r, 1.0, &self.dq, &x[2 * n..2 * n + nl], true);
         }
-        self.mbar.solve_in_place(o, &mut self.work.borrow_mut());
+        gemv(out.as_mut_slice(), 1.0, &self.minv, &r, false);
     }
 }
 
