@@ -2280,11 +2280,16 @@ impl OutOfPlane {
         let db = &self.model.database;
         if self.step.as_deref().is_some_and(|st| {
             st.correction.is_some()
-                && st.schedule != *s
+                && (st.schedule != *s || st.repeats == 0)
                 && st.schedule.serves(s, db, self.tolerance, false)
         }) {
             // A corrected step's matrices: the current schedule's terms,
-            // evaluated directly.
+            // evaluated directly. So too on a step just computed at this
+            // schedule (not yet repeated: with V and rho moving, or the
+            // wing, the next step is corrected again), where forming the
+            // output maps (C, D of the state space) cost as much as the
+            // exponential; they serve once the schedule repeats (held
+            // inputs, the modal step's outputs).
             let w = &mut self.work;
             w.prepare(&self.model, s)?;
             // Read output by output, at the same point: the last values
