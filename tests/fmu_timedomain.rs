@@ -793,6 +793,26 @@ fn a_state_saved_while_a_modal_step_serves_within_the_tolerance_restores_bit_for
     assert_eq!(m.out_of_plane().unwrap().x(), b.out_of_plane().unwrap().x());
 }
 
+/// The forcing of the corrected-step tests: a held incidence of 0.02 rad
+/// and a specific force of 500 m/s^2 along z.
+fn incidence_and_load() -> foldingwing::timedomain::outofplane::Forcing {
+    foldingwing::timedomain::outofplane::Forcing {
+        incidence: 0.02,
+        specific_force_z: 500.0,
+        ..Default::default()
+    }
+}
+
+/// The largest difference of `a` to `b` over the samples, over the largest
+/// magnitude of `b`.
+fn relative_error(a: &[f64], b: &[f64]) -> f64 {
+    let range = b.iter().fold(0.0f64, |r, x| r.max(x.abs()));
+    a.iter()
+        .zip(b)
+        .fold(0.0f64, |e, (x, y)| e.max((x - y).abs()))
+        / range
+}
+
 /// With V and rho moving at every step within the schedule tolerance, the
 /// corrected step (ETD2RK on the move of the schedule, the default) follows
 /// the exact exponential at each step's own schedule (tolerance 0: a new
@@ -804,7 +824,7 @@ fn a_state_saved_while_a_modal_step_serves_within_the_tolerance_restores_bit_for
 /// (order 1) lies in between (1.8e-3, 2.8e-3, 7e-3).
 #[test]
 fn the_corrected_step_follows_the_exact_exponential_at_the_moving_schedule() {
-    use foldingwing::timedomain::outofplane::{Forcing, OutOfPlane};
+    use foldingwing::timedomain::outofplane::OutOfPlane;
     let p = Params::default();
     let m = model(&p);
     let s0 = Schedule {
@@ -814,11 +834,7 @@ fn the_corrected_step_follows_the_exact_exponential_at_the_moving_schedule() {
         density: 1.1,
         sound_speed: 340.0,
     };
-    let f = Forcing {
-        incidence: 0.02,
-        specific_force_z: 500.0,
-        ..Forcing::default()
-    };
+    let f = incidence_and_load();
     let h = 1e-3;
     let schedule = |i: usize| {
         let t = i as f64 * h;
@@ -849,14 +865,7 @@ fn the_corrected_step_follows_the_exact_exponential_at_the_moving_schedule() {
     };
     let (exact, lift_ref, tip_ref) = run(0.0, 2);
     assert_eq!(exact.recomputed, 301, "a new exponential every step");
-    let range = |v: &[f64]| v.iter().fold(0.0f64, |a, x| a.max(x.abs()));
-    let err = |a: &[f64], b: &[f64]| {
-        a.iter()
-            .zip(b)
-            .map(|(x, y)| (x - y).abs())
-            .fold(0.0, f64::max)
-            / range(b)
-    };
+    let err = relative_error;
     let mut errors = Vec::new();
     for order in [0u8, 1, 2] {
         let (o, lift, tip) = run(0.1, order);
@@ -892,7 +901,7 @@ fn the_corrected_step_follows_the_exact_exponential_at_the_moving_schedule() {
 /// cubic one theta^4 / 384.
 #[test]
 fn the_cubic_correction_follows_the_exact_exponential_on_the_shipped_model() {
-    use foldingwing::timedomain::outofplane::{Forcing, OutOfPlane, CUBIC};
+    use foldingwing::timedomain::outofplane::{OutOfPlane, CUBIC};
     let Some(dir) = common::aero_resources() else {
         return;
     };
@@ -901,11 +910,7 @@ fn the_cubic_correction_follows_the_exact_exponential_on_the_shipped_model() {
     let st = WingStructure::new(&p, &WingOptions::default()).unwrap();
     let m = Arc::new(OutOfPlaneModel::reduced(st, Arc::new(db), 10).unwrap());
     let s0 = bench_schedule(&p);
-    let f = Forcing {
-        incidence: 0.02,
-        specific_force_z: 500.0,
-        ..Forcing::default()
-    };
+    let f = incidence_and_load();
     let h = 1e-3;
     let schedule = |i: usize| {
         let t = i as f64 * h;
@@ -936,14 +941,9 @@ fn the_cubic_correction_follows_the_exact_exponential_on_the_shipped_model() {
     };
     let (count, exact) = run(0.0, CUBIC);
     assert_eq!(count, 200, "a new exponential every step");
-    let err = |a: &[f64], b: &[f64]| {
-        let range = b.iter().fold(0.0f64, |r, x| r.max(x.abs()));
-        a.iter()
-            .zip(b)
-            .fold(0.0f64, |e, (x, y)| e.max((x - y).abs()))
-            / range
+    let errors = |y: &[Vec<f64>; 3]| -> [f64; 3] {
+        std::array::from_fn(|k| relative_error(&y[k], &exact[k]))
     };
-    let errors = |y: &[Vec<f64>; 3]| -> [f64; 3] { std::array::from_fn(|k| err(&y[k], &exact[k])) };
     let (count, cubic) = run(0.03, CUBIC);
     assert!(count < 10, "{count} exponentials");
     let (_, linear) = run(0.03, 2);
@@ -971,7 +971,7 @@ fn the_cubic_correction_follows_the_exact_exponential_on_the_shipped_model() {
 /// (measured 6.1e-10).
 #[test]
 fn the_modal_step_is_corrected_as_the_dense_one() {
-    use foldingwing::timedomain::outofplane::{Forcing, OutOfPlane, MODAL_AFTER};
+    use foldingwing::timedomain::outofplane::{OutOfPlane, MODAL_AFTER};
     // The shipped database's model (the coarse one's eigenvectors in air
     // do not pass the modal gate).
     let Some(m) = shipped_model().map(Arc::new) else {
@@ -979,11 +979,7 @@ fn the_modal_step_is_corrected_as_the_dense_one() {
     };
     let p = Params::default();
     let s0 = bench_schedule(&p);
-    let f = Forcing {
-        incidence: 0.02,
-        specific_force_z: 500.0,
-        ..Forcing::default()
-    };
+    let f = incidence_and_load();
     let h = 1e-3;
     let run = |jitter: bool| {
         let mut o = OutOfPlane::new(m.clone());
