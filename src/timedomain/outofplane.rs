@@ -795,10 +795,8 @@ struct Correction {
     /// form and the cubic correction).
     psi3: Option<DMatrix<f64>>,
     /// Psi4 = int_0^h exp(A0 (h - s)) (s / h)^3 ds = A0^-1 (3 Psi3 - h I) / h,
-    /// columns n.., and the lag rows' E (N_L x n, `x_L' = E q' + ..`): the
-    /// cubic correction (order 4, [`CUBIC`]).
+    /// columns n..: the cubic correction (order 4, [`CUBIC`]).
     psi4: Option<DMatrix<f64>>,
-    e: Option<DMatrix<f64>>,
 }
 
 /// The order of [`OutOfPlane::order`] whose correction interpolates the
@@ -1055,14 +1053,15 @@ fn rate(at: &Accel, e: &DMatrix<f64>, x: &DVector<f64>, g: &DVector<f64>, w: &mu
 /// `x(h) = Phi x + Gamma g + int_0^h exp(A0 (h - s)) N(x(s)) ds`,
 /// N(x) = dA x + dB g linear, then adds `Psi2 dA d1 + Psi3 dA d2 +
 /// Psi4 dA d3` to `next` (= a on entry, in the stored coordinates, as
-/// are the Psi). ETD2RK's linear form through x and a misses the state's
+/// are the Psi); `e` is the lag rows' E (N_L x n, the database's:
+/// `x_L' = E q' + ..`). ETD2RK's linear form through x and a misses the state's
 /// turn over the step (the flutter mode turns 0.8 rad in 1 ms at the
 /// deployed schedule: theta^2 / 8 of dA x); the cubic form's error is of
 /// fourth order in it (theta^4 / 384).
 #[allow(clippy::too_many_arguments)]
 fn cubic_correction(
     c: &Correction,
-    at: &Accel,
+    (at, e): (&Accel, &DMatrix<f64>),
     h: f64,
     x: &DVector<f64>,
     a: &DVector<f64>,
@@ -1070,7 +1069,7 @@ fn cubic_correction(
     w: &mut CubicWork,
     next: &mut DVector<f64>,
 ) {
-    let (Some(psi2), Some(psi3), Some(psi4), Some(e)) = (&c.psi2, &c.psi3, &c.psi4, &c.e) else {
+    let (Some(psi2), Some(psi3), Some(psi4)) = (&c.psi2, &c.psi3, &c.psi4) else {
         return;
     };
     rate(at, e, x, g, w);
@@ -1133,7 +1132,7 @@ pub struct OutOfPlane {
     /// cubic over the step: on the shipped model, V and rho changing at
     /// every step (`bench_fmu`), 4 to 50 times closer to the exact
     /// exponential at each step's schedule than ETD2RK for some 30 % more
-    /// time per step (docs/timedomain.md, "Schedule tolerance").
+    /// time per step (docs/timedomain.md, "Cubic correction").
     pub order: u8,
     /// Work space of a step, so that it allocates nothing.
     work: Work,
@@ -1566,7 +1565,7 @@ impl OutOfPlane {
                         w.delta.copy_from(&w.next);
                         cubic_correction(
                             c,
-                            at,
+                            (at, &self.model.database.e),
                             h,
                             state,
                             &w.delta,
@@ -1645,7 +1644,7 @@ impl OutOfPlane {
                         w.delta.gemv(1.0, basis, &w.next, 0.0);
                         cubic_correction(
                             c,
-                            at,
+                            (at, &self.model.database.e),
                             h,
                             &w.xs,
                             &w.delta,
@@ -2138,9 +2137,6 @@ impl OutOfPlane {
         let Some(psi4) = next(&psi3, 3.0, CUBIC) else {
             return Ok(None);
         };
-        let e = psi4
-            .as_ref()
-            .map(|_| a.view((2 * n, n), (nl, n)).into_owned());
         let st = self.model.structure_at(s.theta1, s.phi)?;
         Ok(Some(Box::new(Correction {
             accel: self.model.accel(s, &st)?,
@@ -2148,7 +2144,6 @@ impl OutOfPlane {
             psi2,
             psi3,
             psi4,
-            e,
         })))
     }
 
