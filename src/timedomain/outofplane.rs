@@ -1242,20 +1242,7 @@ impl Work {
         }
         if self.accel.as_ref().is_none_or(|a| a.schedule != *s) {
             let st = &self.structure.as_ref().expect("just set").1;
-            // Updated in place (no allocation but Mbar's LU), or formed
-            // at the first schedule.
-            let (n, nl) = (model.coordinates(), model.database.lag_states());
-            match self
-                .accel
-                .take()
-                .filter(|a| a.dq.shape() == (n, nl) && a.lag.len() == nl)
-            {
-                Some(mut a) => {
-                    model.accel_into(s, st, &mut self.point, &mut a)?;
-                    self.accel = Some(a);
-                }
-                None => self.accel = Some(model.accel(s, st)?),
-            }
+            update_accel(model, s, st, &mut self.point, &mut self.accel)?;
         }
         Ok(())
     }
@@ -1328,6 +1315,31 @@ impl Work {
                 .axpy(s.dynamic_pressure() * f.incidence, f_alpha, 1.0);
         }
     }
+}
+
+/// The rows of q'' at `s` (structure `st`) into `slot`: updated in place
+/// ([`OutOfPlaneModel::accel_into`], no allocation but Mbar's factors)
+/// when it holds an [`Accel`] of this model's shapes, else formed (the
+/// first schedule). On an error the slot is left empty.
+fn update_accel(
+    model: &OutOfPlaneModel,
+    s: &Schedule,
+    st: &Structure,
+    point: &mut Option<GridPoint>,
+    slot: &mut Option<Accel>,
+) -> Result<(), String> {
+    let (n, nl) = (model.coordinates(), model.database.lag_states());
+    match slot
+        .take()
+        .filter(|a| a.dq.shape() == (n, nl) && a.lag.len() == nl)
+    {
+        Some(mut a) => {
+            model.accel_into(s, st, point, &mut a)?;
+            *slot = Some(a);
+        }
+        None => *slot = Some(model.accel(s, st)?),
+    }
+    Ok(())
 }
 
 /// Whether two forcings are the same bits.
@@ -1933,18 +1945,7 @@ impl OutOfPlane {
             }
             let st_m = &w.mid_structure.as_ref().expect("just set").1;
             if w.mid_accel.as_ref().is_none_or(|a| a.schedule != *sm) {
-                let (n, nl) = (self.model.coordinates(), self.model.database.lag_states());
-                match w
-                    .mid_accel
-                    .take()
-                    .filter(|a| a.dq.shape() == (n, nl) && a.lag.len() == nl)
-                {
-                    Some(mut a) => {
-                        self.model.accel_into(sm, st_m, &mut w.point, &mut a)?;
-                        w.mid_accel = Some(a);
-                    }
-                    None => w.mid_accel = Some(self.model.accel(sm, st_m)?),
-                }
+                update_accel(&self.model, sm, st_m, &mut w.point, &mut w.mid_accel)?;
             }
             let am = w.mid_accel.as_ref().expect("just set");
             forces_into(&self.model, sm, fm, &am.f_alpha, &mut w.gm);
