@@ -773,30 +773,155 @@ impl Accel {
 }
 
 /// Exponential integration of the schedule's move within the tolerance
-/// (exponential time differencing, Cox & Matthews 2002, their ETD2RK; the
-/// exponential Euler step when `psi2` is None): with the cached step's
-/// A0 = A(s0), B0, and the current A = A0 + dA, B = B0 + dB, the step is
-/// `a = Phi x + Gamma g + Psi1 N(x)`, `x <- a + Psi2 dA (a - x)` with
-/// `N(x) = dA x + dB g`, `Psi1 = int_0^h exp(A0 s) ds` and
-/// `Psi2 = int_0^h exp(A0 (h - s)) s / h ds`; with order [`CUBIC`] (the
-/// default) the state over the step is cubic instead of linear
-/// ([`cubic_correction`], Psi3 and Psi4). dA x and dB g are nonzero
-/// only in the rows of q'' and of the lags (the lag rates' diagonal), so
-/// only the columns n.. of the Psi are kept.
+/// (exponential time differencing, Cox & Matthews 2002): with the cached
+/// step's A0 = A(s0), B0, and the current A = A0 + dA, B = B0 + dB, the
+/// variation of constants is
+/// `x(h) = Phi x + Gamma g + int_0^h exp(A0 (h - s)) N(x(s)) ds`,
+/// N(x) = dA x + dB g. The exponential Euler prediction is
+/// `a = Phi x + Gamma g + J0 N(x)`; order 2 (ETD2RK, their ETD2RK) takes
+/// the state linear over the step, `x <- a + J1 dA (a - x)`; order
+/// [`CUBIC`] (the default) cubic ([`cubic_correction`]), with J2 and J3
+/// too. Here `J_k = int_0^h exp(A0 (h - s)) (s / h)^k ds`: J0 = A0^-1
+/// (Phi - I) and, by parts, J_k = A0^-1 (k J_(k-1) / h - I). So no J is
+/// formed: a sum `sum_k J_k v_k` is evaluated as Horner's scheme in A0^-1
+/// ([`Horner`]), four solves by A0's blocks ([`BlockSolve`], some 2 n^2 +
+/// 2 n N_L multiply-adds each) and one product by Phi, where the J on the
+/// columns n.. took (states - n) x states each (J0 to J3: 0.43 MB each on
+/// the full model, and a block solve of states - n columns each per
+/// discretization). dA x and dB g are nonzero only in the rows of q'' and
+/// of the lags (the lag rates' diagonal).
 #[derive(Clone, Debug)]
 struct Correction {
     accel: Accel,
-    /// Psi1 = A0^-1 (Phi - I), columns n.. (states x (states - n)).
-    psi1: DMatrix<f64>,
-    /// Psi2 = A0^-1 (Psi1 - h I) / h, columns n...
-    psi2: Option<DMatrix<f64>>,
-    /// Psi3 = int_0^h exp(A0 (h - s)) (s / h)^2 ds = A0^-1 (2 Psi2 - h I) / h,
-    /// columns n.. (order >= 3: [`OutOfPlane::advance_end`]'s quadratic
-    /// form and the cubic correction).
-    psi3: Option<DMatrix<f64>>,
-    /// Psi4 = int_0^h exp(A0 (h - s)) (s / h)^3 ds = A0^-1 (3 Psi3 - h I) / h,
-    /// columns n..: the cubic correction (order 4, [`CUBIC`]).
-    psi4: Option<DMatrix<f64>>,
+    solve: BlockSolve,
+    /// V^-1 when the step is modal (the sums are formed in x, the state is
+    /// in the modal coordinates: `zeta = V^-1 x`).
+    inverse: Option<DMatrix<f64>>,
+}
+
+/// A0 z = y by A0's blocks (the rows of q, q'' and of the lags,
+/// [`assemble_rational`]: A0 = [[0, I, 0], [A_qq, A_qv, A_qL], [0, E,
+/// Lambda]], Lambda the lag rates' diagonal): `z_q' = y_q`,
+/// `z_L = Lambda^-1 (y_L - E z_q')`,
+/// `z_q = A_qq^-1 (y_q'' - A_qv z_q' - A_qL z_L)`, A_qq = -Mbar^-1 Kbar by
+/// its [`SmallLu`]. A dense LU of A0 and its solves would cost more than
+/// the exponential.
+#[derive(Clone, Debug)]
+struct BlockSolve {
+    lu: SmallLu,
+    a_v: DMatrix<f64>,
+    a_l: DMatrix<f64>,
+    /// 1 / Lambda_jj.
+    inv_lambda: Vec<f64>,
+    /// Work space (n; not state).
+    work: RefCell<(Vec<f64>, Vec<f64>)>,
+}
+
+impl BlockSolve {
+    /// The blocks of `ss.a`; None where A is singular (V = 0: the lag
+    /// rates vanish; or A_qq singular).
+    fn new(ss: &StateSpace) -> Option<Self> {
+        let (ns, n) = (ss.len(), ss.n);
+        let nl = ns - 2 * n;
+        let a = &ss.a;
+        let lambda: Vec<f64> = (0..nl).map(|j| a[(2 * n + j, 2 * n + j)]).collect();
+        if lambda.iter().any(|l| *l == 0.0 || !l.is_finite()) {
+            return None;
+        }
+        let lu = SmallLu::new(&a.view((n, 0), (n, n)).into_owned())?;
+        Some(BlockSolve {
+            lu,
+            a_v: a.view((n, n), (n, n)).into_owned(),
+            a_l: a.view((n, 2 * n), (n, nl)).into_owned(),
+            inv_lambda: lambda.iter().map(|l| 1.0 / l).collect(),
+            work: RefCell::new((vec![0.0; n], vec![0.0; n])),
+        })
+    }
+
+    /// `z = A0^-1 y` (states each); `e` is the lag rows' E (N_L x n, the
+    /// database's, the same bits as A0's).
+    fn solve(&self, e: &DMatrix<f64>, y: &[f64], z: &mut [f64]) {
+        let n = self.a_v.nrows();
+        let (zq, rest) = z.split_at_mut(n);
+        let (zv, zl) = rest.split_at_mut(n);
+        zv.copy_from_slice(&y[..n]);
+        zl.copy_from_slice(&y[2 * n..]);
+        gemv(zl, -1.0, e, zv, true);
+        for (v, r) in zl.iter_mut().zip(&self.inv_lambda) {
+            *v *= r;
+        }
+        let mut w = self.work.borrow_mut();
+        let (rhs, scratch) = &mut *w;
+        rhs.copy_from_slice(&y[n..2 * n]);
+        gemv(rhs, -1.0, &self.a_v, zv, true);
+        gemv(rhs, -1.0, &self.a_l, zl, true);
+        self.lu.solve_in_place(rhs, scratch);
+        zq.copy_from_slice(rhs);
+    }
+}
+
+/// `S = sum_(k=0)^K J_k v_k` ([`Correction`]) by Horner's scheme in
+/// A0^-1: with `J_k v = (k / h) J_(k-1) A0^-1 v - A0^-1 v` (the J commute
+/// with A0), `u_K = A0^-1 v_K`, `u_k = A0^-1 (v_k + (k + 1) / h u_(k+1))`
+/// down to u_0, and `S = Phi u_0 - (u_0 + u_1 + .. + u_K)`: the terms are
+/// given from k = K down to 0 ([`Self::term`]), then the caller adds
+/// `Phi u - minus`. (Each u_k carries about 1 / (lambda h)^(k+1) of the
+/// roots lambda with small lambda h, which cancels in S: the same
+/// rounding as the J formed by the recurrence itself.)
+#[derive(Clone, Debug)]
+struct Horner {
+    /// The last u_k (states).
+    u: DVector<f64>,
+    /// The sum of the u_k so far (states).
+    minus: DVector<f64>,
+    /// The right-hand side (states).
+    y: DVector<f64>,
+    /// The next k expected (None before the first term).
+    next: Option<usize>,
+}
+
+impl Horner {
+    fn new(ns: usize) -> Self {
+        Horner {
+            u: DVector::zeros(ns),
+            minus: DVector::zeros(ns),
+            y: DVector::zeros(ns),
+            next: None,
+        }
+    }
+
+    /// The term `c J_k v` (v on the rows n.., where dA x and dB g are
+    /// nonzero; None for a zero v_k); the first call's k is the largest.
+    fn term(
+        &mut self,
+        solve: &BlockSolve,
+        e: &DMatrix<f64>,
+        h: f64,
+        k: usize,
+        v: Option<(f64, &DVector<f64>)>,
+    ) {
+        let n = solve.a_v.nrows();
+        match self.next {
+            Some(j) => {
+                debug_assert_eq!(j, k, "Horner: the terms from the largest k down");
+                let c = (k + 1) as f64 / h;
+                for (y, u) in self.y.iter_mut().zip(self.u.iter()) {
+                    *y = c * u;
+                }
+            }
+            None => {
+                self.y.fill(0.0);
+                self.minus.fill(0.0);
+            }
+        }
+        if let Some((c, v)) = v {
+            self.y.rows_mut(n, v.len()).axpy(c, v, 1.0);
+        }
+        solve.solve(e, self.y.as_slice(), self.u.as_mut_slice());
+        self.minus += &self.u;
+        // (None after k = 0: ready for the next sum.)
+        self.next = k.checked_sub(1);
+    }
 }
 
 /// The order of [`OutOfPlane::order`] whose correction interpolates the
@@ -1043,21 +1168,21 @@ fn rate(at: &Accel, e: &DMatrix<f64>, x: &DVector<f64>, g: &DVector<f64>, w: &mu
 }
 
 /// The cubic correction (order [`CUBIC`]) of a step served at another
-/// schedule: with `a` = Phi x + Gamma g + Psi1 N(x) the exponential Euler
+/// schedule: with `a` = Phi x + Gamma g + J0 N(x) the exponential Euler
 /// prediction of x(h) (as x, in the original coordinates), the state over
 /// the step is taken as the cubic Hermite form through x, x'(0) = A x +
 /// B g, a and x'(h) = A a + B g (A, B the current schedule's), in
 /// tau = s / h: `p(tau) = x + tau d1 + tau^2 d2 + tau^3 d3`, d1 = h x'(0),
 /// d2 = 3 (a - x) - h (2 x'(0) + x'(h)), d3 = 2 (x - a) + h (x'(0) + x'(h));
-/// the variation of constants
-/// `x(h) = Phi x + Gamma g + int_0^h exp(A0 (h - s)) N(x(s)) ds`,
-/// N(x) = dA x + dB g linear, then adds `Psi2 dA d1 + Psi3 dA d2 +
-/// Psi4 dA d3` to `next` (= a on entry, in the stored coordinates, as
-/// are the Psi); `e` is the lag rows' E (N_L x n, the database's:
-/// `x_L' = E q' + ..`). ETD2RK's linear form through x and a misses the state's
-/// turn over the step (the flutter mode turns 0.8 rad in 1 ms at the
-/// deployed schedule: theta^2 / 8 of dA x); the cubic form's error is of
-/// fourth order in it (theta^4 / 384).
+/// in the variation of constants ([`Correction`]) N(p(tau)) = N(x) +
+/// sum_k tau^k dA d_k (N linear), so x(h) = a + J1 dA d1 + J2 dA d2 +
+/// J3 dA d3: the terms are given to `hn` ([`Horner`]), and the caller
+/// adds `Phi u - minus` (in its coordinates). `e` is the lag rows' E
+/// (N_L x n, the database's: `x_L' = E q' + ..`). ETD2RK's linear form
+/// through x and a misses the state's turn over the step (the flutter
+/// mode turns 0.8 rad in 1 ms at the deployed schedule: theta^2 / 8 of
+/// dA x); the cubic form's error is of fourth order in it
+/// (theta^4 / 384).
 #[allow(clippy::too_many_arguments)]
 fn cubic_correction(
     c: &Correction,
@@ -1067,27 +1192,43 @@ fn cubic_correction(
     a: &DVector<f64>,
     g: &DVector<f64>,
     w: &mut CubicWork,
-    next: &mut DVector<f64>,
+    hn: &mut Horner,
 ) {
-    let (Some(psi2), Some(psi3), Some(psi4)) = (&c.psi2, &c.psi3, &c.psi4) else {
-        return;
-    };
     rate(at, e, x, g, w);
     std::mem::swap(&mut w.rate0, &mut w.coef);
     rate(at, e, a, g, w);
     std::mem::swap(&mut w.rate1, &mut w.coef);
-    let terms: [(&DMatrix<f64>, [f64; 4]); 3] = [
-        // (Psi_k, coefficients of (x, a, h x'(0), h x'(h))).
-        (psi2, [0.0, 0.0, 1.0, 0.0]),
-        (psi3, [-3.0, 3.0, -2.0, -1.0]),
-        (psi4, [2.0, -2.0, 1.0, 1.0]),
+    let terms: [(usize, [f64; 4]); 3] = [
+        // (k of J_k, coefficients of (x, a, h x'(0), h x'(h)) in d_k),
+        // from the largest k (Horner).
+        (3, [2.0, -2.0, 1.0, 1.0]),
+        (2, [-3.0, 3.0, -2.0, -1.0]),
+        (1, [0.0, 0.0, 1.0, 0.0]),
     ];
-    for (psi, [cx, ca, c0, c1]) in terms {
+    for (k, [cx, ca, c0, c1]) in terms {
         for (i, d) in w.coef.iter_mut().enumerate() {
             *d = cx * x[i] + ca * a[i] + h * (c0 * w.rate0[i] + c1 * w.rate1[i]);
         }
         perturbation(&c.accel, at, &w.coef, None, &mut w.dx, &mut w.qa);
-        gemv(next.as_mut_slice(), 1.0, psi, w.dx.as_slice(), true);
+        hn.term(&c.solve, e, h, k, Some((1.0, &w.dx)));
+    }
+    hn.term(&c.solve, e, h, 0, None);
+}
+
+/// `out += exp(L h) y` for the blocks of a modal step (Phi in the modal
+/// coordinates); `t` is work space (states).
+fn modal_phi_add(
+    blocks: &[(usize, usize)],
+    decay: &[Vec<f64>],
+    y: &[f64],
+    t: &mut [f64],
+    out: &mut DVector<f64>,
+) {
+    for (&(o, size), d) in blocks.iter().zip(decay) {
+        block_times(d, size, &y[o..o + size], &mut t[o..o + size]);
+    }
+    for (o, t) in out.iter_mut().zip(t.iter()) {
+        *o += t;
     }
 }
 
@@ -1175,6 +1316,12 @@ struct Work {
     xs: DVector<f64>,
     /// Work space of the cubic correction.
     cubic: CubicWork,
+    /// The correction's sums of J_k products ([`Horner`]).
+    horner: Horner,
+    /// V^-1 times a sum, and work space, of a corrected modal step
+    /// (states each).
+    modal_y: DVector<f64>,
+    modal_t: DVector<f64>,
     /// The schedule, forcing, stored state and outputs of the last
     /// corrected step's outputs ([`OutOfPlane::outputs`]).
     last: Option<LastOutputs>,
@@ -1266,6 +1413,9 @@ impl Work {
             delta: DVector::zeros(ns),
             xs: DVector::zeros(ns),
             cubic: CubicWork::new(n, ns),
+            horner: Horner::new(ns),
+            modal_y: DVector::zeros(ns),
+            modal_t: DVector::zeros(ns),
             last: None,
             inertial: DVector::zeros(n),
             inertial_of: None,
@@ -1512,7 +1662,7 @@ impl OutOfPlane {
                 (Some(st), true) => (st.schedule, st.h),
                 _ => (*s, h),
             };
-            let (mut step, inverse) = self.discretize(key_h, &key_s, upgrade)?;
+            let (mut step, inverse) = self.discretize(key_h, &key_s, upgrade, self.order > 0)?;
             step.repeats = repeats;
             let x = self.x();
             let state = match inverse {
@@ -1561,36 +1711,69 @@ impl OutOfPlane {
                 if !reuse {
                     gemv(w.gamma_g.as_mut_slice(), 1.0, input, w.g.as_slice(), false);
                 }
-                gemv(
-                    w.next.as_mut_slice(),
-                    1.0,
-                    transition,
-                    state.as_slice(),
-                    false,
-                );
-                w.next += &w.gamma_g;
-                if let (Some(c), Some(at)) = (correction, &w.accel) {
-                    // a = Phi x + Gamma g + Psi1 (dA x + dB g).
-                    perturbation(&c.accel, at, state, Some(&w.g), &mut w.dx, &mut w.qa);
-                    gemv(w.next.as_mut_slice(), 1.0, &c.psi1, w.dx.as_slice(), true);
-                    if self.order >= CUBIC && c.psi4.is_some() {
-                        w.delta.copy_from(&w.next);
-                        cubic_correction(
-                            c,
-                            (at, &self.model.database.e),
-                            h,
-                            state,
-                            &w.delta,
-                            &w.g,
-                            &mut w.cubic,
-                            &mut w.next,
+                let e = &self.model.database.e;
+                match (correction, &w.accel) {
+                    (Some(c), Some(at)) => {
+                        // a = Phi x + Gamma g + J0 (dA x + dB g)
+                        //   = Phi (x + u) + Gamma g - u, u = A0^-1 N(x).
+                        perturbation(&c.accel, at, state, Some(&w.g), &mut w.dx, &mut w.qa);
+                        let hn = &mut w.horner;
+                        hn.term(&c.solve, e, h, 0, Some((1.0, &w.dx)));
+                        w.xs.copy_from(state);
+                        w.xs += &hn.u;
+                        gemv(
+                            w.next.as_mut_slice(),
+                            1.0,
+                            transition,
+                            w.xs.as_slice(),
+                            false,
                         );
-                    } else if let Some(psi2) = &c.psi2 {
-                        // x <- a + Psi2 dA (a - x).
-                        w.delta.copy_from(&w.next);
-                        w.delta -= state;
-                        perturbation(&c.accel, at, &w.delta, None, &mut w.dx, &mut w.qa);
-                        gemv(w.next.as_mut_slice(), 1.0, psi2, w.dx.as_slice(), true);
+                        w.next += &w.gamma_g;
+                        w.next -= &hn.minus;
+                        let more = if self.order >= CUBIC {
+                            w.delta.copy_from(&w.next);
+                            cubic_correction(
+                                c,
+                                (at, e),
+                                h,
+                                state,
+                                &w.delta,
+                                &w.g,
+                                &mut w.cubic,
+                                hn,
+                            );
+                            true
+                        } else if self.order >= 2 {
+                            // x <- a + J1 dA (a - x).
+                            w.delta.copy_from(&w.next);
+                            w.delta -= state;
+                            perturbation(&c.accel, at, &w.delta, None, &mut w.dx, &mut w.qa);
+                            hn.term(&c.solve, e, h, 1, Some((1.0, &w.dx)));
+                            hn.term(&c.solve, e, h, 0, None);
+                            true
+                        } else {
+                            false
+                        };
+                        if more {
+                            gemv(
+                                w.next.as_mut_slice(),
+                                1.0,
+                                transition,
+                                hn.u.as_slice(),
+                                true,
+                            );
+                            w.next -= &hn.minus;
+                        }
+                    }
+                    _ => {
+                        gemv(
+                            w.next.as_mut_slice(),
+                            1.0,
+                            transition,
+                            state.as_slice(),
+                            false,
+                        );
+                        w.next += &w.gamma_g;
                     }
                 }
             }
@@ -1645,31 +1828,49 @@ impl OutOfPlane {
                     }
                 }
                 partial = track;
-                if let (Some(c), Some(at)) = (correction, &w.accel) {
-                    // As the dense step's, with x = V zeta and Psi1, Psi2
-                    // taken into the modal coordinates.
+                let inverse = correction.and_then(|c| c.inverse.as_ref());
+                if let (Some(c), Some(at), Some(inverse)) = (correction, &w.accel, inverse) {
+                    // As the dense step's, with x = V zeta and the sums
+                    // taken into the modal coordinates:
+                    // V^-1 (Phi u - minus) = exp(L h) V^-1 u - V^-1 minus.
+                    let e = &self.model.database.e;
+                    let hn = &mut w.horner;
+                    let into_modal = |next: &mut DVector<f64>,
+                                      hn: &Horner,
+                                      y: &mut DVector<f64>,
+                                      t: &mut DVector<f64>| {
+                        gemv(y.as_mut_slice(), 1.0, inverse, hn.u.as_slice(), false);
+                        modal_phi_add(blocks, decay, y.as_slice(), t.as_mut_slice(), next);
+                        gemv(
+                            next.as_mut_slice(),
+                            -1.0,
+                            inverse,
+                            hn.minus.as_slice(),
+                            true,
+                        );
+                    };
                     w.xs.gemv(1.0, basis, state, 0.0);
                     perturbation(&c.accel, at, &w.xs, Some(&w.g), &mut w.dx, &mut w.qa);
-                    w.next.gemv(1.0, &c.psi1, &w.dx, 1.0);
-                    if self.order >= CUBIC && c.psi4.is_some() {
+                    hn.term(&c.solve, e, h, 0, Some((1.0, &w.dx)));
+                    into_modal(&mut w.next, hn, &mut w.modal_y, &mut w.modal_t);
+                    let more = if self.order >= CUBIC {
                         // a as x: V a.
                         w.delta.gemv(1.0, basis, &w.next, 0.0);
-                        cubic_correction(
-                            c,
-                            (at, &self.model.database.e),
-                            h,
-                            &w.xs,
-                            &w.delta,
-                            &w.g,
-                            &mut w.cubic,
-                            &mut w.next,
-                        );
-                    } else if let Some(psi2) = &c.psi2 {
+                        cubic_correction(c, (at, e), h, &w.xs, &w.delta, &w.g, &mut w.cubic, hn);
+                        true
+                    } else if self.order >= 2 {
                         w.delta.copy_from(&w.next);
                         w.delta -= state;
                         w.xs.gemv(1.0, basis, &w.delta, 0.0);
                         perturbation(&c.accel, at, &w.xs, None, &mut w.dx, &mut w.qa);
-                        w.next.gemv(1.0, psi2, &w.dx, 1.0);
+                        hn.term(&c.solve, e, h, 1, Some((1.0, &w.dx)));
+                        hn.term(&c.solve, e, h, 0, None);
+                        true
+                    } else {
+                        false
+                    };
+                    if more {
+                        into_modal(&mut w.next, hn, &mut w.modal_y, &mut w.modal_t);
                     }
                 }
             }
@@ -1843,14 +2044,8 @@ impl OutOfPlane {
         if s0.serves(se, &self.model.database, 0.0, true) || se.speed <= 0.0 {
             return self.advance(h, mid.0, mid.1);
         }
-        let want = if middle.is_some() { 3 } else { 2 };
         let reuse = self.step.as_ref().is_some_and(|st| {
-            st.schedule == *se
-                && (st.h - h).abs() <= STEP_MATCH * h
-                && st
-                    .correction
-                    .as_ref()
-                    .is_some_and(|c| c.psi2.is_some() && (want < 3 || c.psi3.is_some()))
+            st.schedule == *se && (st.h - h).abs() <= STEP_MATCH * h && st.correction.is_some()
         });
         if !reuse {
             // The step about to be replaced was, while the wing moves, the
@@ -1875,13 +2070,8 @@ impl OutOfPlane {
             }
             // (The state is x already unless the cached step is modal.)
             let x = self.is_modal().then(|| self.x());
-            // (With what `advance` needs too, so that the step is that of
-            // a restore, which discretizes at `order`.)
-            let order = self.order;
-            self.order = want.max(order);
-            let made = self.discretize(h, se, false);
-            self.order = order;
-            let (step, _) = made?;
+            // (With its correction whatever the order.)
+            let (step, _) = self.discretize(h, se, false, true)?;
             if let Some(x) = x {
                 self.state = x;
             }
@@ -1921,16 +2111,20 @@ impl OutOfPlane {
             &mut w.dx,
             &mut w.qa,
         );
-        // The linear form, x(h) = Phi_e x + Gamma_e g_e + (Psi1 - Psi2) d(0)
-        // (the products by [`gemv`], as in [`Self::advance`]).
+        // The linear form, x(h) = Phi_e x + Gamma_e g_e + (J0 - J1) d(0)
+        // = Phi_e (x + u) + Gamma_e g_e - minus ([`Horner`]; the products
+        // by [`gemv`], as in [`Self::advance`]).
+        let e = &self.model.database.e;
+        let hn = &mut w.horner;
+        hn.term(&c.solve, e, h, 1, Some((-1.0, &w.dx)));
+        hn.term(&c.solve, e, h, 0, Some((1.0, &w.dx)));
+        w.xs.copy_from(x);
+        w.xs += &hn.u;
         let next = w.next.as_mut_slice();
-        gemv(next, 1.0, transition, x.as_slice(), false);
+        gemv(next, 1.0, transition, w.xs.as_slice(), false);
         gemv(next, 1.0, input, w.ge.as_slice(), true);
-        gemv(next, 1.0, &c.psi1, w.dx.as_slice(), true);
-        if let Some(psi2) = &c.psi2 {
-            gemv(next, -1.0, psi2, w.dx.as_slice(), true);
-        }
-        if let (Some((sm, fm)), Some(psi2), Some(psi3)) = (middle, &c.psi2, &c.psi3) {
+        w.next -= &hn.minus;
+        if let Some((sm, fm)) = middle {
             // d(h/2) at the predicted x(h/2) = (x + linear x(h)) / 2.
             for ((m, a), b) in w.xm.iter_mut().zip(x.iter()).zip(w.next.iter()) {
                 *m = (a + b) * 0.5;
@@ -1957,15 +2151,23 @@ impl OutOfPlane {
                 &mut w.dm,
                 &mut w.qa,
             );
-            // (Psi1 - 3 Psi2 + 2 Psi3) d0 + 4 (Psi2 - Psi3) dm is the
-            // linear form's (Psi1 - Psi2) d0 plus (Psi2 - Psi3) (4 dm - 2 d0):
-            // two products more, not five.
+            // (J0 - 3 J1 + 2 J2) d0 + 4 (J1 - J2) dm is the linear form's
+            // (J0 - J1) d0 plus (J1 - J2) (4 dm - 2 d0).
             for (m, d) in w.dm.iter_mut().zip(w.dx.iter()) {
                 *m = 4.0 * *m - 2.0 * d;
             }
-            let next = w.next.as_mut_slice();
-            gemv(next, 1.0, psi2, w.dm.as_slice(), true);
-            gemv(next, -1.0, psi3, w.dm.as_slice(), true);
+            let hn = &mut w.horner;
+            hn.term(&c.solve, e, h, 2, Some((-1.0, &w.dm)));
+            hn.term(&c.solve, e, h, 1, Some((1.0, &w.dm)));
+            hn.term(&c.solve, e, h, 0, None);
+            gemv(
+                w.next.as_mut_slice(),
+                1.0,
+                transition,
+                hn.u.as_slice(),
+                true,
+            );
+            w.next -= &hn.minus;
         }
         if !w.next.iter().all(|v| v.is_finite()) {
             return Err("the out-of-plane state is no longer finite".into());
@@ -1977,13 +2179,16 @@ impl OutOfPlane {
 
     /// The discretization at (h, s): with `modal`, modal when A has a
     /// well-conditioned eigenbasis ([`MAX_MODAL_CONDITION`]), with V^-1 (to
-    /// take a state into it), else dense. A function of its arguments
-    /// alone, so that a restored state finds the same one.
+    /// take a state into it), else dense; with its [`Correction`] when
+    /// `corrected` (the order is above 0, or the deployment's step about
+    /// the end). A function of its arguments alone, so that a restored
+    /// state finds the same one.
     fn discretize(
         &self,
         h: f64,
         s: &Schedule,
         modal: bool,
+        corrected: bool,
     ) -> Result<(Step, Option<DMatrix<f64>>), String> {
         let (ss, _) = self.model.state_space(s)?;
         let f_alpha = self
@@ -2009,13 +2214,11 @@ impl OutOfPlane {
             vib,
         )) = modal
         {
-            // The correction's Psi1, Psi2 in the modal coordinates.
-            let correction = if self.order > 0 {
-                self.correction(h, s, &ss, &transition)?.map(|mut c| {
-                    c.psi1 = &modes.inverse * &c.psi1;
-                    c.psi2 = c.psi2.map(|p| &modes.inverse * p);
-                    c.psi3 = c.psi3.map(|p| &modes.inverse * p);
-                    c.psi4 = c.psi4.map(|p| &modes.inverse * p);
+            // The correction forms its sums in x, and takes them into the
+            // modal coordinates by V^-1.
+            let correction = if corrected {
+                self.correction(s, &ss)?.map(|mut c| {
+                    c.inverse = Some(modes.inverse.clone());
                     c
                 })
             } else {
@@ -2037,8 +2240,8 @@ impl OutOfPlane {
             };
             return Ok((step, Some(modes.inverse)));
         }
-        let correction = if self.order > 0 {
-            self.correction(h, s, &ss, &transition)?
+        let correction = if corrected {
+            self.correction(s, &ss)?
         } else {
             None
         };
@@ -2055,96 +2258,21 @@ impl OutOfPlane {
         ))
     }
 
-    /// The [`Correction`] of the dense step (A = `ss.a`, Phi =
-    /// `transition`): Psi1 = A^-1 (Phi - I) and Psi2 = A^-1 (Psi1 - h I) / h
-    /// on the columns n.., solved by A's blocks (an n x n LU and products:
-    /// a dense LU of A and its triangular solves cost more than the
-    /// exponential). None where A is singular (V = 0: the lag rates
-    /// vanish).
-    fn correction(
-        &self,
-        h: f64,
-        s: &Schedule,
-        ss: &StateSpace,
-        transition: &DMatrix<f64>,
-    ) -> Result<Option<Box<Correction>>, String> {
-        let (ns, n) = (ss.len(), ss.n);
+    /// The [`Correction`] of the step at `s` (A = `ss.a`): A's blocks for
+    /// its solves and the rows of q'' there. None where A is singular
+    /// (V = 0: the lag rates vanish).
+    fn correction(&self, s: &Schedule, ss: &StateSpace) -> Result<Option<Box<Correction>>, String> {
         if s.speed <= 0.0 {
             return Ok(None);
         }
-        // A y = r by blocks (the rows of q, q'' and of the lags):
-        // y_q' = r_q, y_L = Lambda^-1 (r_L - E y_q'),
-        // y_q = A_qq^-1 (r_q' - A_qv y_q' - A_qL y_L), with A_qq = -Mbar^-1 Kbar.
-        let nl = ns - 2 * n;
-        let a = &ss.a;
-        let lambda: Vec<f64> = (0..nl).map(|j| a[(2 * n + j, 2 * n + j)]).collect();
-        if lambda.iter().any(|l| *l == 0.0 || !l.is_finite()) {
-            return Ok(None);
-        }
-        let Some(lu) = SmallLu::new(&a.view((n, 0), (n, n)).into_owned()) else {
-            return Ok(None);
-        };
-        let a_v = a.view((n, n), (n, n)).into_owned();
-        let a_l = a.view((n, 2 * n), (n, nl)).into_owned();
-        let e = a.view((2 * n, n), (nl, n)).into_owned();
-        let mut work = vec![0.0; n];
-        let mut solve = |y: DMatrix<f64>| -> Option<DMatrix<f64>> {
-            let yv = y.rows(0, n).into_owned();
-            let mut zl = y.rows(2 * n, nl).into_owned();
-            zl.gemm(-1.0, &e, &yv, 1.0);
-            for (j, l) in lambda.iter().enumerate() {
-                zl.row_mut(j).scale_mut(1.0 / l);
-            }
-            let mut zq = y.rows(n, n).into_owned();
-            zq.gemm(-1.0, &a_v, &yv, 1.0);
-            zq.gemm(-1.0, &a_l, &zl, 1.0);
-            for mut c in zq.column_iter_mut() {
-                lu.solve_in_place(c.as_mut_slice(), &mut work);
-            }
-            let mut z = y;
-            z.rows_mut(0, n).copy_from(&zq);
-            z.rows_mut(n, n).copy_from(&yv);
-            z.rows_mut(2 * n, nl).copy_from(&zl);
-            z.iter().all(|v| v.is_finite()).then_some(z)
-        };
-        // (Phi - I) and (Psi1 - h I) on the columns n..
-        let minus = |m: &DMatrix<f64>, c: f64| {
-            let mut y = m.clone();
-            for j in 0..y.ncols() {
-                y[(n + j, j)] -= c;
-            }
-            y
-        };
-        let Some(psi1) = solve(minus(&transition.columns(n, ns - n).into_owned(), 1.0)) else {
-            return Ok(None);
-        };
-        let psi2 = if self.order >= 2 {
-            match solve(minus(&psi1, h)) {
-                Some(p) => Some(p / h),
-                None => return Ok(None),
-            }
-        } else {
-            None
-        };
-        // J_k = int_0^h exp(A (h - s)) (s/h)^k ds = A^-1 (k J_(k-1) - h I) / h
-        // (by parts; J_0 = Psi1).
-        let mut next = |pk: &Option<DMatrix<f64>>, k: f64, order: u8| match pk {
-            Some(p) if self.order >= order => solve(minus(&(p * k), h)).map(|p| Some(p / h)),
-            _ => Some(None),
-        };
-        let Some(psi3) = next(&psi2, 2.0, 3) else {
-            return Ok(None);
-        };
-        let Some(psi4) = next(&psi3, 3.0, CUBIC) else {
+        let Some(solve) = BlockSolve::new(ss) else {
             return Ok(None);
         };
         let st = self.model.structure_at(s.theta1, s.phi)?;
         Ok(Some(Box::new(Correction {
             accel: self.model.accel(s, &st)?,
-            psi1,
-            psi2,
-            psi3,
-            psi4,
+            solve,
+            inverse: None,
         })))
     }
 
@@ -2234,7 +2362,9 @@ impl OutOfPlane {
     ) -> Result<(), String> {
         self.step = match step {
             Some((s, h, repeats)) => {
-                let mut st = self.discretize(h, &s, repeats >= MODAL_AFTER)?.0;
+                let mut st = self
+                    .discretize(h, &s, repeats >= MODAL_AFTER, self.order > 0)?
+                    .0;
                 st.repeats = repeats.min(MODAL_AFTER);
                 Some(Box::new(st))
             }
@@ -2670,4 +2800,103 @@ pub struct Outputs {
     /// Moment in the root flap spring about y1 (tangent flap stiffness
     /// times beta1), N.m.
     pub bending_moment: f64,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A small matrix of the rational form's shape, [[0, I, 0], [A_qq,
+    /// A_qv, A_qL], [0, E, Lambda]] (n = 2, N_L = 4), with its roots of
+    /// order 1 (so that the quadrature below converges fast at h = 1).
+    fn rational_shape() -> StateSpace {
+        let (n, nl) = (2, 4);
+        let ns = 2 * n + nl;
+        let mut a = DMatrix::zeros(ns, ns);
+        for i in 0..n {
+            a[(i, n + i)] = 1.0;
+        }
+        let rows = [
+            [-4.0, 1.0, -0.3, 0.1, 0.2, -0.1, 0.05, 0.3],
+            [0.5, -3.0, 0.05, -0.2, -0.1, 0.25, 0.15, -0.05],
+        ];
+        for (i, r) in rows.iter().enumerate() {
+            for (j, v) in r.iter().enumerate() {
+                a[(n + i, j)] = *v;
+            }
+        }
+        for j in 0..nl {
+            a[(2 * n + j, n)] = 0.3 + 0.1 * j as f64;
+            a[(2 * n + j, n + 1)] = -0.2 + 0.15 * j as f64;
+            a[(2 * n + j, 2 * n + j)] = -0.5 * (j + 1) as f64;
+        }
+        StateSpace {
+            n,
+            lags: nl,
+            a,
+            b: DMatrix::zeros(ns, n),
+        }
+    }
+
+    #[test]
+    fn the_block_solve_inverts_the_rational_form() {
+        let ss = rational_shape();
+        let ns = ss.len();
+        let solve = BlockSolve::new(&ss).expect("invertible");
+        let e = ss.a.view((2 * ss.n, ss.n), (ss.lags, ss.n)).into_owned();
+        let y = DVector::from_fn(ns, |i, _| (1.0 + i as f64).sin());
+        let mut z = DVector::zeros(ns);
+        solve.solve(&e, y.as_slice(), z.as_mut_slice());
+        let r = &ss.a * &z - &y;
+        assert!(r.amax() < 1e-14 * y.amax(), "residual {:.1e}", r.amax());
+    }
+
+    /// Horner's scheme in A^-1 against J_k = int_0^h exp(A (h - s))
+    /// (s/h)^k ds by 40-point Gauss-Legendre quadrature (exact to
+    /// rounding for this smooth integrand, an independent path).
+    #[test]
+    fn horner_sums_match_the_integrals_by_quadrature() {
+        let ss = rational_shape();
+        let (n, ns) = (ss.n, ss.len());
+        let h = 1.0;
+        let solve = BlockSolve::new(&ss).expect("invertible");
+        let e = ss.a.view((2 * n, n), (ss.lags, n)).into_owned();
+        let (nodes, weights) = crate::structure::legendre::gauss_legendre(40);
+        let j = |k: i32| -> DMatrix<f64> {
+            let mut sum = DMatrix::zeros(ns, ns);
+            for (t, w) in nodes.iter().zip(&weights) {
+                let s = 0.5 * h * (t + 1.0);
+                sum += exponential(&(&ss.a * (h - s))) * (0.5 * h * w * (s / h).powi(k));
+            }
+            sum
+        };
+        let v: Vec<DVector<f64>> = (0..4)
+            .map(|k| DVector::from_fn(ns - n, |i, _| ((k * 7 + i) as f64 * 0.37).cos()))
+            .collect();
+        let full = |v: &DVector<f64>| {
+            let mut f = DVector::zeros(ns);
+            f.rows_mut(n, ns - n).copy_from(v);
+            f
+        };
+        let mut expected = DVector::zeros(ns);
+        for (k, v) in v.iter().enumerate() {
+            expected += j(k as i32) * full(v);
+        }
+        let mut hn = Horner::new(ns);
+        for k in (0..4).rev() {
+            hn.term(&solve, &e, h, k, Some((1.0, &v[k])));
+        }
+        let got = exponential(&(&ss.a * h)) * &hn.u - &hn.minus;
+        let err = (&got - &expected).amax() / expected.amax();
+        assert!(err < 1e-12, "Horner against quadrature: {err:.1e}");
+        // Again with a zero term and a coefficient (the sum restarts).
+        for k in (0..3).rev() {
+            let term = (k != 1).then(|| (-2.0, &v[k]));
+            hn.term(&solve, &e, h, k, term);
+        }
+        let got = exponential(&(&ss.a * h)) * &hn.u - &hn.minus;
+        let expected = (j(0) * full(&v[0]) + j(2) * full(&v[2])) * -2.0;
+        let err = (&got - &expected).amax() / expected.amax();
+        assert!(err < 1e-12, "the second sum: {err:.1e}");
+    }
 }
