@@ -963,6 +963,68 @@ fn the_cubic_correction_follows_the_exact_exponential_on_the_shipped_model() {
     );
 }
 
+/// On a ramp of V (250 to 290 m/s over 0.4 s, rho falling 4 %), the
+/// reduced shipped model (m = 10), tolerance 0.01: a new discretization
+/// placed ahead of the motion (`Schedule::ahead`, AHEAD = 0.8) serves
+/// about 1 + AHEAD tolerances of it, so the ramp's ln(290 / 250) = 0.148
+/// takes about 0.148 / (1.8 x 0.01) = 8.2 exponentials after the first,
+/// where placing each at the schedule that left the last takes 14.8
+/// (measured with AHEAD = 0: 15 in all). Each corrected step stays within
+/// the tolerance of its cached schedule, so the outputs follow the exact
+/// exponential at every step's schedule (an independent run, tolerance
+/// 0) as closely as with AHEAD = 0 (measured: 9 exponentials; tip 4.9e-7,
+/// lift 1.4e-6, alpha1 1.7e-5 of the range, against 5.2e-7, 1.5e-6,
+/// 1.8e-5 with AHEAD = 0).
+#[test]
+fn a_discretization_placed_ahead_serves_a_ramp_with_fewer_exponentials() {
+    use foldingwing::timedomain::outofplane::OutOfPlane;
+    let Some(dir) = common::aero_resources() else {
+        return;
+    };
+    let db = Database::read(&dir.join(foldingwing::timedomain::database::FILE_NAME)).unwrap();
+    let p = Params::default();
+    let st = WingStructure::new(&p, &WingOptions::default()).unwrap();
+    let m = Arc::new(OutOfPlaneModel::reduced(st, Arc::new(db), 10).unwrap());
+    let s0 = bench_schedule(&p);
+    let f = incidence_and_load();
+    let h = 1e-3;
+    let steps = 400;
+    let schedule = |i: usize| {
+        let r = i as f64 / steps as f64;
+        Schedule {
+            speed: 250.0 + 40.0 * r,
+            density: 1.1 * (1.0 - 0.04 * r),
+            ..s0
+        }
+    };
+    let run = |tolerance: f64| {
+        let mut o = OutOfPlane::new(m.clone());
+        o.tolerance = tolerance;
+        let mut y = [Vec::new(), Vec::new(), Vec::new()];
+        for i in 0..=steps {
+            let s = schedule(i);
+            o.advance(h, &s, &f).unwrap();
+            let out = o.outputs(&s, &f).unwrap();
+            for (v, x) in y
+                .iter_mut()
+                .zip([out.tip_deflection, out.aero_lift, out.alpha1])
+            {
+                v.push(x);
+            }
+        }
+        (o.recomputed, y)
+    };
+    let (_, exact) = run(0.0);
+    let (count, y) = run(0.01);
+    let e: [f64; 3] = std::array::from_fn(|k| relative_error(&y[k], &exact[k]));
+    println!(
+        "{count} exponentials; tip {:.1e}, lift {:.1e}, alpha1 {:.1e}",
+        e[0], e[1], e[2]
+    );
+    assert!(count <= 10, "{count} exponentials (1 + 8.2 expected)");
+    assert!(e[0] < 1e-5 && e[1] < 1e-5 && e[2] < 1e-4, "{e:?}");
+}
+
 /// The correction of a modal step (in its coordinates) is that of the
 /// dense step (the shipped database, deployed, 250 m/s): the same 300 steps of a moving schedule after 503 at s0,
 /// once with s0 exactly (the step turns modal) and once with V off by one

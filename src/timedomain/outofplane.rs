@@ -681,11 +681,47 @@ impl Schedule {
             && rel(clamp(&db.mach, self.mach()), clamp(&db.mach, other.mach()))
     }
 
+    /// Where a new discretization is placed when the schedule `self` has
+    /// left the tolerance `tol` of the cached one at `old`: ahead of it,
+    /// V, rho and the speed of sound carried on by [`AHEAD`] times their
+    /// move from `old`, so that, the motion going on, the new one serves
+    /// from `self` to about 1 + AHEAD tolerances beyond (some 1.8 times the
+    /// steps per exponential of placing it at `self`; each step is
+    /// corrected to its own schedule, [`Correction`], and its error grows
+    /// with the distance to the cached one, which stays within `tol`).
+    /// `self` itself where the angles moved, the point would not serve
+    /// `self`, or leaves V, rho or the speed of sound non-positive. A
+    /// function of `self` and `old` alone (the cached schedule is the
+    /// step's key: a restore finds it again).
+    fn ahead(&self, old: &Schedule, db: &Database, tol: f64) -> Schedule {
+        if old.theta1 != self.theta1 || old.phi != self.phi {
+            return *self;
+        }
+        let on = |x: f64, x0: f64| x + AHEAD * (x - x0);
+        let p = Schedule {
+            speed: on(self.speed, old.speed),
+            density: on(self.density, old.density),
+            sound_speed: on(self.sound_speed, old.sound_speed),
+            ..*self
+        };
+        let positive = p.speed > 0.0 && p.density > 0.0 && p.sound_speed > 0.0;
+        if positive && p.serves(self, db, tol, true) {
+            p
+        } else {
+            *self
+        }
+    }
+
     /// Dynamic pressure, Pa.
     pub fn dynamic_pressure(&self) -> f64 {
         0.5 * self.density * self.speed * self.speed
     }
 }
+
+/// How far ahead of the schedule a new discretization is placed, in
+/// moves of the schedule since the last one ([`Schedule::ahead`]): below
+/// 1, so that the schedule that left one tolerance lies within the next.
+pub const AHEAD: f64 = 0.8;
 
 /// The inputs that force the out-of-plane motion, held over a step.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -1658,8 +1694,13 @@ impl OutOfPlane {
         // both are kept aside until the step has succeeded.
         let mut staged = None;
         if fresh || upgrade {
+            // (Ahead of the motion when the step is corrected within a
+            // tolerance: [`Schedule::ahead`].)
             let (key_s, key_h) = match (&self.step, upgrade) {
                 (Some(st), true) => (st.schedule, st.h),
+                (Some(st), false) if self.tolerance > 0.0 && self.order > 0 => {
+                    (s.ahead(&st.schedule, db, self.tolerance), h)
+                }
                 _ => (*s, h),
             };
             let (mut step, inverse) = self.discretize(key_h, &key_s, upgrade, self.order > 0)?;
