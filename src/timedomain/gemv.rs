@@ -75,6 +75,58 @@ fn body(y: &mut [f64], alpha: f64, a: &[f64], x: &[f64]) {
     }
 }
 
+/// `y <- alpha A x` (`accumulate` false) or `y <- y + alpha A x` with A
+/// given by its transpose `at` (k x m, column-major: each row of A
+/// contiguous), for the short, wide A of the reduced models (the rows of
+/// q'', 10 x 80): per entry eight partial sums `s_l`, s_l over the
+/// columns j = l mod 8 in the order of j (`s_l = fma(a_ij, alpha x_j,
+/// s_l)`), then `((s0 + s1) + (s2 + s3)) + ((s4 + s5) + (s6 + s7))` added
+/// to y: eight independent chains of fmas per entry, where [`gemv`]'s one
+/// chain per entry ran latency-bound on 10 rows (a third of its rate on
+/// 80 rows). A fixed order, the same bits on either path.
+pub fn gemv_rows(y: &mut [f64], alpha: f64, at: &DMatrix<f64>, x: &[f64], accumulate: bool) {
+    let (k, m) = at.shape();
+    assert!(y.len() == m && x.len() == k, "gemv_rows: shapes");
+    if !accumulate {
+        y.fill(0.0);
+    }
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            // SAFETY: the CPU has the features the function is built for.
+            unsafe { rows_avx2(y, alpha, at.as_slice(), x) };
+            return;
+        }
+    }
+    rows_body(y, alpha, at.as_slice(), x);
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn rows_avx2(y: &mut [f64], alpha: f64, at: &[f64], x: &[f64]) {
+    rows_body(y, alpha, at, x);
+}
+
+#[inline(always)]
+fn rows_body(y: &mut [f64], alpha: f64, at: &[f64], x: &[f64]) {
+    let k = x.len();
+    let full = k - k % 8;
+    for (i, yi) in y.iter_mut().enumerate() {
+        let row = &at[i * k..(i + 1) * k];
+        let mut s = [0.0f64; 8];
+        for (r, xc) in row[..full].chunks_exact(8).zip(x[..full].chunks_exact(8)) {
+            for l in 0..8 {
+                s[l] = r[l].mul_add(alpha * xc[l], s[l]);
+            }
+        }
+        for (l, (r, xj)) in row[full..].iter().zip(&x[full..]).enumerate() {
+            s[l] = r.mul_add(alpha * xj, s[l]);
+        }
+        *yi += ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -83,6 +135,50 @@ mod tests {
     /// compensated double-double sum (error far below the one fma
     /// rounding per term), and the run-time path against the portable
     /// one, bit for bit.
+    /// gemv_rows (A by its transpose, eight partial sums) as gemv's test:
+    /// against the compensated sum, the portable path bit for bit, with
+    /// a column count that is not a multiple of eight.
+    #[test]
+    fn the_product_by_rows_is_accurate_and_the_same_bits_on_either_path() {
+        let (m, k) = (10, 83);
+        let a = DMatrix::from_fn(m, k, |i, j| {
+            ((i * 7 + j * 13) as f64).sin() * 10f64.powi((j % 5) as i32)
+        });
+        let at = a.transpose();
+        let x: Vec<f64> = (0..k).map(|j| (j as f64 * 0.37).cos()).collect();
+        let y0: Vec<f64> = (0..m).map(|i| (i as f64).sqrt()).collect();
+        let mut y = y0.clone();
+        gemv_rows(&mut y, -1.5, &at, &x, true);
+        let mut portable = y0.clone();
+        rows_body(&mut portable, -1.5, at.as_slice(), &x);
+        assert_eq!(
+            y.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+            portable.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+        );
+        for i in 0..m {
+            let (mut s, mut e) = (y0[i], 0.0f64);
+            for j in 0..k {
+                let p = a[(i, j)] * (-1.5 * x[j]);
+                let pe = a[(i, j)].mul_add(-1.5 * x[j], -p);
+                let t = s + p;
+                let bp = t - s;
+                e += (s - (t - bp)) + (p - bp) + pe;
+                s = t;
+            }
+            let exact = s + e;
+            let scale: f64 =
+                (0..k).map(|j| (a[(i, j)] * x[j]).abs()).sum::<f64>() * 1.5 + y0[i].abs();
+            assert!((y[i] - exact).abs() <= 1e-15 * scale * k as f64, "{i}");
+        }
+        let mut z = vec![7.0; m];
+        gemv_rows(&mut z, 1.0, &at, &x, false);
+        let mut w = vec![0.0; m];
+        gemv(&mut w, 1.0, &a, &x, false);
+        for i in 0..m {
+            assert!((z[i] - w[i]).abs() <= 1e-14 * w.iter().fold(0.0f64, |t, v| t.max(v.abs())));
+        }
+    }
+
     #[test]
     fn the_product_is_accurate_and_the_same_bits_on_either_path() {
         let (m, k) = (37, 23);

@@ -43,7 +43,7 @@
 //!   structure's omega^2 > 4e5 1/s^2) are neglected.
 
 use super::database::{Database, GridPoint};
-use super::gemv::gemv;
+use super::gemv::{gemv, gemv_rows};
 use super::lu::SmallLu;
 use super::rational::RationalAero;
 use super::statespace::{
@@ -444,18 +444,23 @@ impl OutOfPlaneModel {
         let (v, rho) = (s.speed, s.density);
         let qd = 0.5 * rho * v * v;
         let mbar = &st.mass - &pt.a[2] * (0.5 * rho * b * b);
-        let cbar = &st.damping - &pt.a[1] * (0.5 * rho * v * b);
-        let kbar = &st.stiffness - &pt.a[0] * qd;
+        let n = st.mass.nrows();
+        let nl = pt.d.ncols();
+        let mut rows = DMatrix::zeros(n, 2 * n + nl);
+        rows.columns_mut(0, n)
+            .copy_from(&(&pt.a[0] * qd - &st.stiffness));
+        rows.columns_mut(n, n)
+            .copy_from(&(&pt.a[1] * (0.5 * rho * v * b) - &st.damping));
+        rows.columns_mut(2 * n, nl).copy_from(&(&pt.d * qd));
+        let rows_t = rows.transpose();
         let Some(lu) = SmallLu::new(&mbar) else {
             return Err("the aerodynamic apparent mass leaves M singular".into());
         };
         Ok(Accel {
             schedule: *s,
             minv: lu.inverse(),
-            work: RefCell::new(vec![0.0; st.mass.nrows()]),
-            kbar,
-            cbar,
-            dq: &pt.d * qd,
+            work: RefCell::new(vec![0.0; n]),
+            rows_t,
             lag: DVector::from_iterator(db.roots.len(), db.roots.iter().map(|r| r * v / b)),
             f_alpha: pt.incidence,
             out_a: pt.out_a,
@@ -489,28 +494,40 @@ impl OutOfPlaneModel {
         let b = db.semichord;
         let (v, rho) = (s.speed, s.density);
         let qd = 0.5 * rho * v * v;
-        // Elementwise as `X - Y * c` of [`Self::accel`].
-        fn minus(out: &mut DMatrix<f64>, x: &DMatrix<f64>, y: &DMatrix<f64>, c: f64) {
-            for ((o, a), b) in out
-                .as_mut_slice()
-                .iter_mut()
-                .zip(x.as_slice())
-                .zip(y.as_slice())
-            {
-                *o = a - b * c;
+        // Elementwise as `X - Y * c` of [`Self::accel`] (its negative,
+        // `Y * c - X`, the same bits with the sign), into the transpose's
+        // rows `o..` (column j of X and Y: the row j of the transpose).
+        let n = st.mass.nrows();
+        let ns = acc.rows_t.nrows();
+        let t = acc.rows_t.as_mut_slice();
+        let mut minus = |o: usize, x: &DMatrix<f64>, y: &DMatrix<f64>, c: f64| {
+            for j in 0..x.ncols() {
+                for i in 0..n {
+                    t[i * ns + o + j] = y[(i, j)] * c - x[(i, j)];
+                }
+            }
+        };
+        minus(0, &st.stiffness, &pt.a[0], qd);
+        minus(n, &st.damping, &pt.a[1], 0.5 * rho * v * b);
+        for j in 0..pt.d.ncols() {
+            for i in 0..n {
+                t[i * ns + 2 * n + j] = pt.d[(i, j)] * qd;
             }
         }
+        let cm = 0.5 * rho * b * b;
         let mut mbar = st.mass.clone();
-        minus(&mut mbar, &st.mass, &pt.a[2], 0.5 * rho * b * b);
-        minus(&mut acc.cbar, &st.damping, &pt.a[1], 0.5 * rho * v * b);
-        minus(&mut acc.kbar, &st.stiffness, &pt.a[0], qd);
+        for ((o, m), a2) in mbar
+            .as_mut_slice()
+            .iter_mut()
+            .zip(st.mass.as_slice())
+            .zip(pt.a[2].as_slice())
+        {
+            *o = m - a2 * cm;
+        }
         let Some(lu) = SmallLu::new(&mbar) else {
             return Err("the aerodynamic apparent mass leaves M singular".into());
         };
         acc.minv = lu.inverse();
-        for (o, d) in acc.dq.as_mut_slice().iter_mut().zip(pt.d.as_slice()) {
-            *o = d * qd;
-        }
         for (o, r) in acc.lag.iter_mut().zip(db.roots.iter()) {
             *o = r * v / b;
         }
@@ -768,11 +785,11 @@ struct Accel {
     minv: DMatrix<f64>,
     /// The right-hand side of [`Self::apply`] (n; work space, not state).
     work: RefCell<Vec<f64>>,
-    /// Kbar = K - q_d A0, Cbar = C - rho V b / 2 A1.
-    kbar: DMatrix<f64>,
-    cbar: DMatrix<f64>,
-    /// q_d D (n x N_L).
-    dq: DMatrix<f64>,
+    /// The transpose of `[-Kbar, -Cbar, q_d D]` (states x n): Kbar = K -
+    /// q_d A0, Cbar = C - rho V b / 2 A1 and q_d D (n x N_L) side by side,
+    /// so that one product by the state gives them all, by rows
+    /// ([`gemv_rows`]: a short, wide matrix).
+    rows_t: DMatrix<f64>,
     /// The lag rates r V / b (N_L).
     lag: DVector<f64>,
     /// Steady generalized forces per unit incidence and dynamic pressure.
@@ -791,19 +808,12 @@ impl Accel {
     /// `out = Mbar^-1 (g - Kbar q - Cbar q' + q_d D x_L)` for the state
     /// `x` (g = 0 when None).
     fn apply(&self, x: &DVector<f64>, g: Option<&DVector<f64>>, out: &mut DVector<f64>) {
-        let n = self.kbar.nrows();
-        let nl = self.dq.ncols();
         let mut r = self.work.borrow_mut();
         match g {
             Some(g) => r.copy_from_slice(g.as_slice()),
             None => r.fill(0.0),
         }
-        let x = x.as_slice();
-        gemv(&mut r, -1.0, &self.kbar, &x[..n], true);
-        gemv(&mut r, -1.0, &self.cbar, &x[n..2 * n], true);
-        if nl > 0 {
-            gemv(&mut r, 1.0, &self.dq, &x[2 * n..2 * n + nl], true);
-        }
+        gemv_rows(&mut r, 1.0, &self.rows_t, x.as_slice(), true);
         gemv(out.as_mut_slice(), 1.0, &self.minv, &r, false);
     }
 }
@@ -846,7 +856,8 @@ struct Correction {
 struct BlockSolve {
     lu: SmallLu,
     a_v: DMatrix<f64>,
-    a_l: DMatrix<f64>,
+    /// A_qL transposed (N_L x n: [`gemv_rows`]).
+    a_l_t: DMatrix<f64>,
     /// 1 / Lambda_jj.
     inv_lambda: Vec<f64>,
     /// Work space (n; not state).
@@ -868,7 +879,7 @@ impl BlockSolve {
         Some(BlockSolve {
             lu,
             a_v: a.view((n, n), (n, n)).into_owned(),
-            a_l: a.view((n, 2 * n), (n, nl)).into_owned(),
+            a_l_t: a.view((n, 2 * n), (n, nl)).transpose(),
             inv_lambda: lambda.iter().map(|l| 1.0 / l).collect(),
             work: RefCell::new((vec![0.0; n], vec![0.0; n])),
         })
@@ -890,7 +901,7 @@ impl BlockSolve {
         let (rhs, scratch) = &mut *w;
         rhs.copy_from_slice(&y[n..2 * n]);
         gemv(rhs, -1.0, &self.a_v, zv, true);
-        gemv(rhs, -1.0, &self.a_l, zl, true);
+        gemv_rows(rhs, -1.0, &self.a_l_t, zl, true);
         self.lu.solve_in_place(rhs, scratch);
         zq.copy_from_slice(rhs);
     }
@@ -937,24 +948,28 @@ impl Horner {
         v: Option<(f64, &DVector<f64>)>,
     ) {
         let n = solve.a_v.nrows();
+        // (On slices: the loops vectorize.)
+        let y = self.y.as_mut_slice();
         match self.next {
             Some(j) => {
                 debug_assert_eq!(j, k, "Horner: the terms from the largest k down");
                 let c = (k + 1) as f64 / h;
-                for (y, u) in self.y.iter_mut().zip(self.u.iter()) {
+                for (y, u) in y.iter_mut().zip(self.u.as_slice()) {
                     *y = c * u;
                 }
             }
             None => {
-                self.y.fill(0.0);
+                y.fill(0.0);
                 self.minus.fill(0.0);
             }
         }
         if let Some((c, v)) = v {
-            self.y.rows_mut(n, v.len()).axpy(c, v, 1.0);
+            for (y, v) in y[n..].iter_mut().zip(v.as_slice()) {
+                *y += c * v;
+            }
         }
         solve.solve(e, self.y.as_slice(), self.u.as_mut_slice());
-        self.minus += &self.u;
+        add(self.minus.as_mut_slice(), 1.0, self.u.as_slice());
         // (None after k = 0: ready for the next sum.)
         self.next = k.checked_sub(1);
     }
@@ -1150,7 +1165,7 @@ fn perturbation_with(
     dx: &mut DVector<f64>,
     qa: &mut DVector<f64>,
 ) {
-    let n = at.kbar.nrows();
+    let n = at.rows_t.ncols();
     let nl = at.lag.len();
     at.apply(x, g, qa);
     dx.rows_mut(0, n).copy_from(qa);
@@ -1190,7 +1205,7 @@ impl CubicWork {
 /// of q (q'), of q'' ([`Accel::apply`]) and of the lags (`E q' + (r V / b)
 /// x_L`, [`assemble_rational`]).
 fn rate(at: &Accel, e: &DMatrix<f64>, x: &DVector<f64>, g: &DVector<f64>, w: &mut CubicWork) {
-    let n = at.kbar.nrows();
+    let n = at.rows_t.ncols();
     let nl = at.lag.len();
     let out = &mut w.coef;
     out.rows_mut(0, n).copy_from(&x.rows(n, n));
@@ -1242,13 +1257,30 @@ fn cubic_correction(
         (1, [0.0, 0.0, 1.0, 0.0]),
     ];
     for (k, [cx, ca, c0, c1]) in terms {
-        for (i, d) in w.coef.iter_mut().enumerate() {
-            *d = cx * x[i] + ca * a[i] + h * (c0 * w.rate0[i] + c1 * w.rate1[i]);
+        let (r0, r1) = (w.rate0.as_slice(), w.rate1.as_slice());
+        for (((d, x), a), (r0, r1)) in w
+            .coef
+            .as_mut_slice()
+            .iter_mut()
+            .zip(x.as_slice())
+            .zip(a.as_slice())
+            .zip(r0.iter().zip(r1))
+        {
+            *d = cx * x + ca * a + h * (c0 * r0 + c1 * r1);
         }
         perturbation(&c.accel, at, &w.coef, None, &mut w.dx, &mut w.qa);
         hn.term(&c.solve, e, h, k, Some((1.0, &w.dx)));
     }
     hn.term(&c.solve, e, h, 0, None);
+}
+
+/// `out += c v` on slices (nalgebra's generic vector sums did not
+/// vectorize here).
+fn add(out: &mut [f64], c: f64, v: &[f64]) {
+    debug_assert_eq!(out.len(), v.len());
+    for (o, v) in out.iter_mut().zip(v) {
+        *o += c * v;
+    }
 }
 
 /// `out += exp(L h) y` for the blocks of a modal step (Phi in the modal
@@ -1517,7 +1549,7 @@ fn update_accel(
     let (n, nl) = (model.coordinates(), model.database.lag_states());
     match slot
         .take()
-        .filter(|a| a.dq.shape() == (n, nl) && a.lag.len() == nl)
+        .filter(|a| a.rows_t.shape() == (2 * n + nl, n) && a.lag.len() == nl)
     {
         Some(mut a) => {
             model.accel_into(s, st, point, &mut a)?;
@@ -1761,7 +1793,7 @@ impl OutOfPlane {
                         let hn = &mut w.horner;
                         hn.term(&c.solve, e, h, 0, Some((1.0, &w.dx)));
                         w.xs.copy_from(state);
-                        w.xs += &hn.u;
+                        add(w.xs.as_mut_slice(), 1.0, hn.u.as_slice());
                         gemv(
                             w.next.as_mut_slice(),
                             1.0,
@@ -1769,8 +1801,8 @@ impl OutOfPlane {
                             w.xs.as_slice(),
                             false,
                         );
-                        w.next += &w.gamma_g;
-                        w.next -= &hn.minus;
+                        add(w.next.as_mut_slice(), 1.0, w.gamma_g.as_slice());
+                        add(w.next.as_mut_slice(), -1.0, hn.minus.as_slice());
                         let more = if self.order >= CUBIC {
                             w.delta.copy_from(&w.next);
                             cubic_correction(
@@ -1803,7 +1835,7 @@ impl OutOfPlane {
                                 hn.u.as_slice(),
                                 true,
                             );
-                            w.next -= &hn.minus;
+                            add(w.next.as_mut_slice(), -1.0, hn.minus.as_slice());
                         }
                     }
                     _ => {
@@ -1814,7 +1846,7 @@ impl OutOfPlane {
                             state.as_slice(),
                             false,
                         );
-                        w.next += &w.gamma_g;
+                        add(w.next.as_mut_slice(), 1.0, w.gamma_g.as_slice());
                     }
                 }
             }
@@ -2160,11 +2192,11 @@ impl OutOfPlane {
         hn.term(&c.solve, e, h, 1, Some((-1.0, &w.dx)));
         hn.term(&c.solve, e, h, 0, Some((1.0, &w.dx)));
         w.xs.copy_from(x);
-        w.xs += &hn.u;
+        add(w.xs.as_mut_slice(), 1.0, hn.u.as_slice());
         let next = w.next.as_mut_slice();
         gemv(next, 1.0, transition, w.xs.as_slice(), false);
         gemv(next, 1.0, input, w.ge.as_slice(), true);
-        w.next -= &hn.minus;
+        add(w.next.as_mut_slice(), -1.0, hn.minus.as_slice());
         if let Some((sm, fm)) = middle {
             // d(h/2) at the predicted x(h/2) = (x + linear x(h)) / 2.
             for ((m, a), b) in w.xm.iter_mut().zip(x.iter()).zip(w.next.iter()) {
@@ -2208,7 +2240,7 @@ impl OutOfPlane {
                 hn.u.as_slice(),
                 true,
             );
-            w.next -= &hn.minus;
+            add(w.next.as_mut_slice(), -1.0, hn.minus.as_slice());
         }
         if !w.next.iter().all(|v| v.is_finite()) {
             return Err("the out-of-plane state is no longer finite".into());
