@@ -501,17 +501,21 @@ impl OutOfPlaneModel {
         let ns = acc.rows_t.nrows();
         let t = acc.rows_t.as_mut_slice();
         let mut minus = |o: usize, x: &DMatrix<f64>, y: &DMatrix<f64>, c: f64| {
-            for j in 0..x.ncols() {
-                for i in 0..n {
-                    t[i * ns + o + j] = y[(i, j)] * c - x[(i, j)];
+            let columns = x
+                .as_slice()
+                .chunks_exact(n)
+                .zip(y.as_slice().chunks_exact(n));
+            for (j, (xc, yc)) in columns.enumerate() {
+                for (i, (x, y)) in xc.iter().zip(yc).enumerate() {
+                    t[i * ns + o + j] = y * c - x;
                 }
             }
         };
         minus(0, &st.stiffness, &pt.a[0], qd);
         minus(n, &st.damping, &pt.a[1], 0.5 * rho * v * b);
-        for j in 0..pt.d.ncols() {
-            for i in 0..n {
-                t[i * ns + 2 * n + j] = pt.d[(i, j)] * qd;
+        for (j, dc) in pt.d.as_slice().chunks_exact(n).enumerate() {
+            for (i, d) in dc.iter().enumerate() {
+                t[i * ns + 2 * n + j] = d * qd;
             }
         }
         let cm = 0.5 * rho * b * b;
