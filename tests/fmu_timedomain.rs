@@ -813,6 +813,40 @@ fn relative_error(a: &[f64], b: &[f64]) -> f64 {
         / range
 }
 
+/// The shipped database's model reduced to the `modes` lowest deployed
+/// modes (None without the resources).
+fn reduced_shipped(modes: usize) -> Option<Arc<OutOfPlaneModel>> {
+    let dir = common::aero_resources()?;
+    let db = Database::read(&dir.join(foldingwing::timedomain::database::FILE_NAME)).unwrap();
+    let st = WingStructure::new(&Params::default(), &WingOptions::default()).unwrap();
+    Some(Arc::new(
+        OutOfPlaneModel::reduced(st, Arc::new(db), modes).unwrap(),
+    ))
+}
+
+/// tip.deflection, aero.lift and alpha1 after each 1 ms step of `o` at
+/// the schedules `schedule(i)`, i in `steps`, with `incidence_and_load`.
+fn outputs_along(
+    o: &mut foldingwing::timedomain::outofplane::OutOfPlane,
+    steps: std::ops::RangeInclusive<usize>,
+    schedule: impl Fn(usize) -> Schedule,
+) -> [Vec<f64>; 3] {
+    let f = incidence_and_load();
+    let mut y = [Vec::new(), Vec::new(), Vec::new()];
+    for i in steps {
+        let s = schedule(i);
+        o.advance(1e-3, &s, &f).unwrap();
+        let out = o.outputs(&s, &f).unwrap();
+        for (v, x) in y
+            .iter_mut()
+            .zip([out.tip_deflection, out.aero_lift, out.alpha1])
+        {
+            v.push(x);
+        }
+    }
+    y
+}
+
 /// With V and rho moving at every step within the schedule tolerance, the
 /// corrected step (ETD2RK on the move of the schedule, the default) follows
 /// the exact exponential at each step's own schedule (tolerance 0: a new
@@ -894,26 +928,20 @@ fn the_corrected_step_follows_the_exact_exponential_at_the_moving_schedule() {
 /// each step's own schedule (tolerance 0, an independent path that never
 /// evaluates a correction) to 1e-5 of the range on tip.deflection and
 /// aero.lift and 1e-4 on alpha1, and is at least 10 times closer on all
-/// three than ETD2RK's linear form (measured: cubic 3.1e-6, 3.8e-6,
-/// alpha1 5.3e-5; ETD2RK 1.3e-4, 1.2e-4, 7.7e-4). The state turns by some
+/// three than ETD2RK's linear form (measured: cubic 2.8e-6, 3.8e-6,
+/// alpha1 5.3e-5; ETD2RK 1.0e-4, 1.2e-4, 7.7e-4; before the placement ahead of session 9 3.1e-6 and 1.3e-4 on tip). The state turns by some
 /// 0.8 rad per step in the flutter mode
 /// there, where a linear form of x(s) misses theta^2 / 8 of dA x and a
 /// cubic one theta^4 / 384.
 #[test]
 fn the_cubic_correction_follows_the_exact_exponential_on_the_shipped_model() {
     use foldingwing::timedomain::outofplane::{OutOfPlane, CUBIC};
-    let Some(dir) = common::aero_resources() else {
+    let Some(m) = reduced_shipped(10) else {
         return;
     };
-    let db = Database::read(&dir.join(foldingwing::timedomain::database::FILE_NAME)).unwrap();
-    let p = Params::default();
-    let st = WingStructure::new(&p, &WingOptions::default()).unwrap();
-    let m = Arc::new(OutOfPlaneModel::reduced(st, Arc::new(db), 10).unwrap());
-    let s0 = bench_schedule(&p);
-    let f = incidence_and_load();
-    let h = 1e-3;
+    let s0 = bench_schedule(&Params::default());
     let schedule = |i: usize| {
-        let t = i as f64 * h;
+        let t = i as f64 * 1e-3;
         Schedule {
             speed: 250.0 + 20.0 * (2.0 * PI * 2.0 * t).sin(),
             density: 1.1 * (1.0 - 0.05 * t),
@@ -925,18 +953,7 @@ fn the_cubic_correction_follows_the_exact_exponential_on_the_shipped_model() {
         assert_eq!(o.order, CUBIC, "the default");
         o.tolerance = tolerance;
         o.order = order;
-        let mut y = [Vec::new(), Vec::new(), Vec::new()];
-        for i in 1..=200 {
-            let s = schedule(i);
-            o.advance(h, &s, &f).unwrap();
-            let out = o.outputs(&s, &f).unwrap();
-            for (v, x) in y
-                .iter_mut()
-                .zip([out.tip_deflection, out.aero_lift, out.alpha1])
-            {
-                v.push(x);
-            }
-        }
+        let y = outputs_along(&mut o, 1..=200, schedule);
         (o.recomputed, y)
     };
     let (count, exact) = run(0.0, CUBIC);
@@ -978,16 +995,10 @@ fn the_cubic_correction_follows_the_exact_exponential_on_the_shipped_model() {
 #[test]
 fn a_discretization_placed_ahead_serves_a_ramp_with_fewer_exponentials() {
     use foldingwing::timedomain::outofplane::OutOfPlane;
-    let Some(dir) = common::aero_resources() else {
+    let Some(m) = reduced_shipped(10) else {
         return;
     };
-    let db = Database::read(&dir.join(foldingwing::timedomain::database::FILE_NAME)).unwrap();
-    let p = Params::default();
-    let st = WingStructure::new(&p, &WingOptions::default()).unwrap();
-    let m = Arc::new(OutOfPlaneModel::reduced(st, Arc::new(db), 10).unwrap());
-    let s0 = bench_schedule(&p);
-    let f = incidence_and_load();
-    let h = 1e-3;
+    let s0 = bench_schedule(&Params::default());
     let steps = 400;
     let schedule = |i: usize| {
         let r = i as f64 / steps as f64;
@@ -1000,18 +1011,7 @@ fn a_discretization_placed_ahead_serves_a_ramp_with_fewer_exponentials() {
     let run = |tolerance: f64| {
         let mut o = OutOfPlane::new(m.clone());
         o.tolerance = tolerance;
-        let mut y = [Vec::new(), Vec::new(), Vec::new()];
-        for i in 0..=steps {
-            let s = schedule(i);
-            o.advance(h, &s, &f).unwrap();
-            let out = o.outputs(&s, &f).unwrap();
-            for (v, x) in y
-                .iter_mut()
-                .zip([out.tip_deflection, out.aero_lift, out.alpha1])
-            {
-                v.push(x);
-            }
-        }
+        let y = outputs_along(&mut o, 0..=steps, schedule);
         (o.recomputed, y)
     };
     let (_, exact) = run(0.0);

@@ -16,6 +16,32 @@ use nalgebra::DMatrix;
 pub fn gemv(y: &mut [f64], alpha: f64, a: &DMatrix<f64>, x: &[f64], accumulate: bool) {
     let (m, k) = a.shape();
     assert!(y.len() == m && x.len() == k, "gemv: shapes");
+    run(&COLUMNS, y, alpha, a.as_slice(), x, accumulate);
+}
+
+/// A product `y <- y + alpha A x` on slices, portable (`f64::mul_add`) and
+/// built for AVX2 + FMA: the same operations, the same bits.
+struct Kernel {
+    portable: fn(&mut [f64], f64, &[f64], &[f64]),
+    #[cfg(target_arch = "x86_64")]
+    fast: unsafe fn(&mut [f64], f64, &[f64], &[f64]),
+}
+
+const COLUMNS: Kernel = Kernel {
+    portable: body,
+    #[cfg(target_arch = "x86_64")]
+    fast: gemv_avx2,
+};
+
+const ROWS: Kernel = Kernel {
+    portable: rows_body,
+    #[cfg(target_arch = "x86_64")]
+    fast: rows_avx2,
+};
+
+/// y cleared unless `accumulate`, then the kernel: its AVX2 + FMA build
+/// where the CPU has both (checked at run time), else the portable one.
+fn run(kernel: &Kernel, y: &mut [f64], alpha: f64, a: &[f64], x: &[f64], accumulate: bool) {
     if !accumulate {
         y.fill(0.0);
     }
@@ -24,11 +50,11 @@ pub fn gemv(y: &mut [f64], alpha: f64, a: &DMatrix<f64>, x: &[f64], accumulate: 
         if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
         {
             // SAFETY: the CPU has the features the function is built for.
-            unsafe { gemv_avx2(y, alpha, a.as_slice(), x) };
+            unsafe { (kernel.fast)(y, alpha, a, x) };
             return;
         }
     }
-    body(y, alpha, a.as_slice(), x);
+    (kernel.portable)(y, alpha, a, x);
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -87,19 +113,7 @@ fn body(y: &mut [f64], alpha: f64, a: &[f64], x: &[f64]) {
 pub fn gemv_rows(y: &mut [f64], alpha: f64, at: &DMatrix<f64>, x: &[f64], accumulate: bool) {
     let (k, m) = at.shape();
     assert!(y.len() == m && x.len() == k, "gemv_rows: shapes");
-    if !accumulate {
-        y.fill(0.0);
-    }
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
-        {
-            // SAFETY: the CPU has the features the function is built for.
-            unsafe { rows_avx2(y, alpha, at.as_slice(), x) };
-            return;
-        }
-    }
-    rows_body(y, alpha, at.as_slice(), x);
+    run(&ROWS, y, alpha, at.as_slice(), x, accumulate);
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -131,76 +145,29 @@ fn rows_body(y: &mut [f64], alpha: f64, at: &[f64], x: &[f64]) {
 mod tests {
     use super::*;
 
-    /// Against the sum in exact rational arithmetic's stand-in, a
-    /// compensated double-double sum (error far below the one fma
-    /// rounding per term), and the run-time path against the portable
-    /// one, bit for bit.
-    /// gemv_rows (A by its transpose, eight partial sums) as gemv's test:
-    /// against the compensated sum, the portable path bit for bit, with
-    /// a column count that is not a multiple of eight.
-    #[test]
-    fn the_product_by_rows_is_accurate_and_the_same_bits_on_either_path() {
-        let (m, k) = (10, 83);
+    /// A test matrix with entries over five decades (along the rows or
+    /// the columns), x, and y before the product.
+    fn inputs(m: usize, k: usize, by_column: bool) -> (DMatrix<f64>, Vec<f64>, Vec<f64>) {
         let a = DMatrix::from_fn(m, k, |i, j| {
-            ((i * 7 + j * 13) as f64).sin() * 10f64.powi((j % 5) as i32)
+            let decade = if by_column { j % 5 } else { i % 5 };
+            ((i * 7 + j * 13) as f64).sin() * 10f64.powi(decade as i32)
         });
-        let at = a.transpose();
-        let x: Vec<f64> = (0..k).map(|j| (j as f64 * 0.37).cos()).collect();
-        let y0: Vec<f64> = (0..m).map(|i| (i as f64).sqrt()).collect();
-        let mut y = y0.clone();
-        gemv_rows(&mut y, -1.5, &at, &x, true);
-        let mut portable = y0.clone();
-        rows_body(&mut portable, -1.5, at.as_slice(), &x);
-        assert_eq!(
-            y.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
-            portable.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
-        );
-        for i in 0..m {
-            let (mut s, mut e) = (y0[i], 0.0f64);
-            for j in 0..k {
-                let p = a[(i, j)] * (-1.5 * x[j]);
-                let pe = a[(i, j)].mul_add(-1.5 * x[j], -p);
-                let t = s + p;
-                let bp = t - s;
-                e += (s - (t - bp)) + (p - bp) + pe;
-                s = t;
-            }
-            let exact = s + e;
-            let scale: f64 =
-                (0..k).map(|j| (a[(i, j)] * x[j]).abs()).sum::<f64>() * 1.5 + y0[i].abs();
-            assert!((y[i] - exact).abs() <= 1e-15 * scale * k as f64, "{i}");
-        }
-        let mut z = vec![7.0; m];
-        gemv_rows(&mut z, 1.0, &at, &x, false);
-        let mut w = vec![0.0; m];
-        gemv(&mut w, 1.0, &a, &x, false);
-        for i in 0..m {
-            assert!((z[i] - w[i]).abs() <= 1e-14 * w.iter().fold(0.0f64, |t, v| t.max(v.abs())));
-        }
+        let x = (0..k).map(|j| (j as f64 * 0.37).cos()).collect();
+        let y0 = (0..m).map(|i| (i as f64).sqrt()).collect();
+        (a, x, y0)
     }
 
-    #[test]
-    fn the_product_is_accurate_and_the_same_bits_on_either_path() {
-        let (m, k) = (37, 23);
-        let a = DMatrix::from_fn(m, k, |i, j| {
-            ((i * 7 + j * 13) as f64).sin() * 10f64.powi((i % 5) as i32)
-        });
-        let x: Vec<f64> = (0..k).map(|j| (j as f64 * 0.37).cos()).collect();
-        let y0: Vec<f64> = (0..m).map(|i| (i as f64).sqrt()).collect();
-        let mut y = y0.clone();
-        gemv(&mut y, -1.5, &a, &x, true);
-        let mut portable = y0.clone();
-        body(&mut portable, -1.5, a.as_slice(), &x);
-        assert_eq!(
-            y.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
-            portable.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
-        );
-        for i in 0..m {
+    /// `y = y0 + alpha A x` against the sum in exact rational arithmetic's
+    /// stand-in, a compensated double-double sum (error far below the one
+    /// fma rounding per term).
+    fn assert_accurate(a: &DMatrix<f64>, alpha: f64, x: &[f64], y0: &[f64], y: &[f64]) {
+        let k = x.len();
+        for i in 0..y.len() {
             // Two-sum accumulation of the exact products (TwoProduct by fma).
             let (mut s, mut e) = (y0[i], 0.0f64);
             for j in 0..k {
-                let p = a[(i, j)] * (-1.5 * x[j]);
-                let pe = a[(i, j)].mul_add(-1.5 * x[j], -p);
+                let p = a[(i, j)] * (alpha * x[j]);
+                let pe = a[(i, j)].mul_add(alpha * x[j], -p);
                 let t = s + p;
                 let bp = t - s;
                 e += (s - (t - bp)) + (p - bp) + pe;
@@ -208,14 +175,60 @@ mod tests {
             }
             let exact = s + e;
             let scale: f64 =
-                (0..k).map(|j| (a[(i, j)] * x[j]).abs()).sum::<f64>() * 1.5 + y0[i].abs();
+                (0..k).map(|j| (a[(i, j)] * x[j]).abs()).sum::<f64>() * alpha.abs() + y0[i].abs();
             assert!((y[i] - exact).abs() <= 1e-15 * scale * k as f64, "{i}");
         }
-        let mut z = vec![7.0; m];
-        gemv(&mut z, 1.0, &a, &x, false);
-        let nal = &a * nalgebra::DVector::from_vec(x.clone());
-        for i in 0..m {
-            assert!((z[i] - nal[i]).abs() <= 1e-14 * nal.amax());
+    }
+
+    fn bits(v: &[f64]) -> Vec<u64> {
+        v.iter().map(|v| v.to_bits()).collect()
+    }
+
+    type Product<'a> = &'a dyn Fn(&mut [f64], f64, bool);
+
+    /// `product(y, alpha, accumulate)` accurate, the same bits as
+    /// `portable(y, alpha)` (accumulating), and without accumulating the
+    /// same as nalgebra's product to rounding.
+    fn check(a: &DMatrix<f64>, x: &[f64], y0: &[f64], product: Product, portable: Product) {
+        let mut y = y0.to_vec();
+        product(&mut y, -1.5, true);
+        let mut p = y0.to_vec();
+        portable(&mut p, -1.5, true);
+        assert_eq!(bits(&y), bits(&p));
+        assert_accurate(a, -1.5, x, y0, &y);
+        let mut z = vec![7.0; y0.len()];
+        product(&mut z, 1.0, false);
+        let nal = a * nalgebra::DVector::from_vec(x.to_vec());
+        for (z, n) in z.iter().zip(nal.iter()) {
+            assert!((z - n).abs() <= 1e-14 * nal.amax());
         }
+    }
+
+    /// Accurate, and the run-time path the same bits as the portable one.
+    #[test]
+    fn the_product_is_accurate_and_the_same_bits_on_either_path() {
+        let (a, x, y0) = inputs(37, 23, false);
+        check(
+            &a,
+            &x,
+            &y0,
+            &|y, alpha, acc| gemv(y, alpha, &a, &x, acc),
+            &|y, alpha, _| body(y, alpha, a.as_slice(), &x),
+        );
+    }
+
+    /// gemv_rows (A by its transpose, eight partial sums) likewise, with a
+    /// column count that is not a multiple of eight.
+    #[test]
+    fn the_product_by_rows_is_accurate_and_the_same_bits_on_either_path() {
+        let (a, x, y0) = inputs(10, 83, true);
+        let at = a.transpose();
+        check(
+            &a,
+            &x,
+            &y0,
+            &|y, alpha, acc| gemv_rows(y, alpha, &at, &x, acc),
+            &|y, alpha, _| rows_body(y, alpha, at.as_slice(), &x),
+        );
     }
 }

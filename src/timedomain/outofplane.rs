@@ -977,6 +977,28 @@ impl Horner {
         // (None after k = 0: ready for the next sum.)
         self.next = k.checked_sub(1);
     }
+
+    /// `next += Phi u - minus`: the sum (its terms given down to k = 0)
+    /// added to a dense step's `next`.
+    fn add_dense(&self, phi: &DMatrix<f64>, next: &mut DVector<f64>) {
+        gemv(next.as_mut_slice(), 1.0, phi, self.u.as_slice(), true);
+        add(next.as_mut_slice(), -1.0, self.minus.as_slice());
+    }
+
+    /// `next = Phi (x + u) - minus`: Phi x and the sum in one product by
+    /// Phi (`xs` work space).
+    fn with_dense(
+        &self,
+        phi: &DMatrix<f64>,
+        x: &DVector<f64>,
+        xs: &mut DVector<f64>,
+        next: &mut DVector<f64>,
+    ) {
+        xs.copy_from(x);
+        add(xs.as_mut_slice(), 1.0, self.u.as_slice());
+        gemv(next.as_mut_slice(), 1.0, phi, xs.as_slice(), false);
+        add(next.as_mut_slice(), -1.0, self.minus.as_slice());
+    }
 }
 
 /// The order of [`OutOfPlane::order`] whose correction interpolates the
@@ -1276,6 +1298,34 @@ fn cubic_correction(
         hn.term(&c.solve, e, h, k, Some((1.0, &w.dx)));
     }
     hn.term(&c.solve, e, h, 0, None);
+}
+
+/// The terms past the exponential Euler prediction `a` of x(h) from `x`
+/// (both as x, g the forces) into `hn` ([`Correction`]): the cubic form's
+/// ([`cubic_correction`], order [`CUBIC`]) or ETD2RK's J1 dA (a - x)
+/// (orders 2 and 3); false, no term, at order 1.
+fn correction_terms(
+    order: u8,
+    c: &Correction,
+    (at, e): (&Accel, &DMatrix<f64>),
+    h: f64,
+    (x, a, g): (&DVector<f64>, &DVector<f64>, &DVector<f64>),
+    w: &mut CubicWork,
+    hn: &mut Horner,
+) -> bool {
+    if order >= CUBIC {
+        cubic_correction(c, (at, e), h, x, a, g, w, hn);
+        true
+    } else if order >= 2 {
+        w.coef.copy_from(a);
+        w.coef -= x;
+        perturbation(&c.accel, at, &w.coef, None, &mut w.dx, &mut w.qa);
+        hn.term(&c.solve, e, h, 1, Some((1.0, &w.dx)));
+        hn.term(&c.solve, e, h, 0, None);
+        true
+    } else {
+        false
+    }
 }
 
 /// `out += c v` on slices (nalgebra's generic vector sums did not
@@ -1796,50 +1846,20 @@ impl OutOfPlane {
                         perturbation(&c.accel, at, state, Some(&w.g), &mut w.dx, &mut w.qa);
                         let hn = &mut w.horner;
                         hn.term(&c.solve, e, h, 0, Some((1.0, &w.dx)));
-                        w.xs.copy_from(state);
-                        add(w.xs.as_mut_slice(), 1.0, hn.u.as_slice());
-                        gemv(
-                            w.next.as_mut_slice(),
-                            1.0,
-                            transition,
-                            w.xs.as_slice(),
-                            false,
-                        );
+                        hn.with_dense(transition, state, &mut w.xs, &mut w.next);
                         add(w.next.as_mut_slice(), 1.0, w.gamma_g.as_slice());
-                        add(w.next.as_mut_slice(), -1.0, hn.minus.as_slice());
-                        let more = if self.order >= CUBIC {
-                            w.delta.copy_from(&w.next);
-                            cubic_correction(
-                                c,
-                                (at, e),
-                                h,
-                                state,
-                                &w.delta,
-                                &w.g,
-                                &mut w.cubic,
-                                hn,
-                            );
-                            true
-                        } else if self.order >= 2 {
-                            // x <- a + J1 dA (a - x).
-                            w.delta.copy_from(&w.next);
-                            w.delta -= state;
-                            perturbation(&c.accel, at, &w.delta, None, &mut w.dx, &mut w.qa);
-                            hn.term(&c.solve, e, h, 1, Some((1.0, &w.dx)));
-                            hn.term(&c.solve, e, h, 0, None);
-                            true
-                        } else {
-                            false
-                        };
+                        w.delta.copy_from(&w.next);
+                        let more = correction_terms(
+                            self.order,
+                            c,
+                            (at, e),
+                            h,
+                            (state, &w.delta, &w.g),
+                            &mut w.cubic,
+                            hn,
+                        );
                         if more {
-                            gemv(
-                                w.next.as_mut_slice(),
-                                1.0,
-                                transition,
-                                hn.u.as_slice(),
-                                true,
-                            );
-                            add(w.next.as_mut_slice(), -1.0, hn.minus.as_slice());
+                            hn.add_dense(transition, &mut w.next);
                         }
                     }
                     _ => {
@@ -1930,22 +1950,17 @@ impl OutOfPlane {
                     perturbation(&c.accel, at, &w.xs, Some(&w.g), &mut w.dx, &mut w.qa);
                     hn.term(&c.solve, e, h, 0, Some((1.0, &w.dx)));
                     into_modal(&mut w.next, hn, &mut w.modal_y, &mut w.modal_t);
-                    let more = if self.order >= CUBIC {
-                        // a as x: V a.
-                        w.delta.gemv(1.0, basis, &w.next, 0.0);
-                        cubic_correction(c, (at, e), h, &w.xs, &w.delta, &w.g, &mut w.cubic, hn);
-                        true
-                    } else if self.order >= 2 {
-                        w.delta.copy_from(&w.next);
-                        w.delta -= state;
-                        w.xs.gemv(1.0, basis, &w.delta, 0.0);
-                        perturbation(&c.accel, at, &w.xs, None, &mut w.dx, &mut w.qa);
-                        hn.term(&c.solve, e, h, 1, Some((1.0, &w.dx)));
-                        hn.term(&c.solve, e, h, 0, None);
-                        true
-                    } else {
-                        false
-                    };
+                    // a as x: V a.
+                    w.delta.gemv(1.0, basis, &w.next, 0.0);
+                    let more = correction_terms(
+                        self.order,
+                        c,
+                        (at, e),
+                        h,
+                        (&w.xs, &w.delta, &w.g),
+                        &mut w.cubic,
+                        hn,
+                    );
                     if more {
                         into_modal(&mut w.next, hn, &mut w.modal_y, &mut w.modal_t);
                     }
@@ -2195,12 +2210,8 @@ impl OutOfPlane {
         let hn = &mut w.horner;
         hn.term(&c.solve, e, h, 1, Some((-1.0, &w.dx)));
         hn.term(&c.solve, e, h, 0, Some((1.0, &w.dx)));
-        w.xs.copy_from(x);
-        add(w.xs.as_mut_slice(), 1.0, hn.u.as_slice());
-        let next = w.next.as_mut_slice();
-        gemv(next, 1.0, transition, w.xs.as_slice(), false);
-        gemv(next, 1.0, input, w.ge.as_slice(), true);
-        add(w.next.as_mut_slice(), -1.0, hn.minus.as_slice());
+        hn.with_dense(transition, x, &mut w.xs, &mut w.next);
+        gemv(w.next.as_mut_slice(), 1.0, input, w.ge.as_slice(), true);
         if let Some((sm, fm)) = middle {
             // d(h/2) at the predicted x(h/2) = (x + linear x(h)) / 2.
             for ((m, a), b) in w.xm.iter_mut().zip(x.iter()).zip(w.next.iter()) {
@@ -2237,14 +2248,7 @@ impl OutOfPlane {
             hn.term(&c.solve, e, h, 2, Some((-1.0, &w.dm)));
             hn.term(&c.solve, e, h, 1, Some((1.0, &w.dm)));
             hn.term(&c.solve, e, h, 0, None);
-            gemv(
-                w.next.as_mut_slice(),
-                1.0,
-                transition,
-                hn.u.as_slice(),
-                true,
-            );
-            add(w.next.as_mut_slice(), -1.0, hn.minus.as_slice());
+            hn.add_dense(transition, &mut w.next);
         }
         if !w.next.iter().all(|v| v.is_finite()) {
             return Err("the out-of-plane state is no longer finite".into());
