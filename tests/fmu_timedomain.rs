@@ -1025,6 +1025,35 @@ fn a_discretization_placed_ahead_serves_a_ramp_with_fewer_exponentials() {
     assert!(e[0] < 1e-5 && e[1] < 1e-5 && e[2] < 1e-4, "{e:?}");
 }
 
+/// Inputs held, then V stepped by 1.1 times the tolerance and held again
+/// (m = 10, tolerance 0.03): the new discretization is at the new
+/// schedule, not ahead of the jump (a point 0.8 jumps beyond would serve
+/// it within the tolerance, corrected forever), so the held steps repeat
+/// it exactly and the step turns modal after MODAL_AFTER of them, as with
+/// the inputs held from the start.
+#[test]
+fn a_jump_from_held_inputs_is_discretized_at_the_new_schedule() {
+    use foldingwing::timedomain::outofplane::{OutOfPlane, MODAL_AFTER};
+    let Some(m) = reduced_shipped(10) else {
+        return;
+    };
+    let s0 = bench_schedule(&Params::default());
+    let s1 = Schedule {
+        speed: s0.speed * (1.0 + 1.1 * 0.03),
+        ..s0
+    };
+    let mut o = OutOfPlane::new(m);
+    o.tolerance = 0.03;
+    let jump = 5;
+    let held = jump + MODAL_AFTER as usize + 2;
+    outputs_along(&mut o, 0..=held, |i| if i < jump { s0 } else { s1 });
+    assert_eq!(
+        o.recomputed, 3,
+        "at s0, at s1, and the switch to the modal step"
+    );
+    assert!(o.is_modal(), "the held schedule is served exactly");
+}
+
 /// The correction of a modal step (in its coordinates) is that of the
 /// dense step (the shipped database, deployed, 250 m/s): the same 300 steps of a moving schedule after 503 at s0,
 /// once with s0 exactly (the step turns modal) and once with V off by one

@@ -711,7 +711,11 @@ impl Schedule {
     /// corrected to its own schedule, [`Correction`], and its error grows
     /// with the distance to the cached one, which stays within `tol`).
     /// `self` itself where the angles moved, the point would not serve
-    /// `self`, or leaves V, rho or the speed of sound non-positive. A
+    /// `self` (a jump), or leaves V, rho or the speed of sound
+    /// non-positive; [`OutOfPlane::advance`] places it at `self` too when
+    /// the cached step was just repeated at its own schedule (the inputs
+    /// held, then changed: a schedule placed ahead would never be served
+    /// exactly if the new inputs are held in turn). A
     /// function of `self` and `old` alone (the cached schedule is the
     /// step's key: a restore finds it again).
     fn ahead(&self, old: &Schedule, db: &Database, tol: f64) -> Schedule {
@@ -1784,7 +1788,10 @@ impl OutOfPlane {
             // tolerance: [`Schedule::ahead`].)
             let (key_s, key_h) = match (&self.step, upgrade) {
                 (Some(st), true) => (st.schedule, st.h),
-                (Some(st), false) if self.tolerance > 0.0 && self.order > 0 => {
+                // (Not after a hold: a jump from held inputs is placed
+                // at the new schedule, which may then be held in turn and
+                // be served exactly, and turn modal.)
+                (Some(st), false) if self.tolerance > 0.0 && self.order > 0 && st.repeats == 0 => {
                     (s.ahead(&st.schedule, db, self.tolerance), h)
                 }
                 _ => (*s, h),
