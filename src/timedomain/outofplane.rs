@@ -2080,8 +2080,10 @@ impl OutOfPlane {
     /// differencing about the END's matrices A_e, x' = A_e x + r(s) with
     /// r(s) = (A(s) - A_e) x(s) + B(s) g(s) interpolated linearly between
     /// s = 0 and h (r(h) = B_e g_e does not depend on x(h): explicit),
-    /// `x <- Phi_e x + Gamma_e g_e + (Psi1 - Psi2) (r(0) - r(h))`, Psi1,
-    /// Psi2 of [`Correction`]. Stiff modes that settle within the step end
+    /// `x <- Phi_e x + Gamma_e g_e + (J0 - J1) (r(0) - r(h))`, J0 = Psi1,
+    /// J1 = Psi2 of [`Correction`] (the sum by Horner's scheme: one
+    /// product by Phi_e, shared with Phi_e x, and two block solves). Stiff
+    /// modes that settle within the step end
     /// in the equilibrium of the end's matrices (where the outputs are
     /// read), not of the middle's. Where the two ends share their matrices
     /// (the stowed wing below the database's first theta1) or there is no
@@ -2108,9 +2110,9 @@ impl OutOfPlane {
     /// (tests/deployment_step: error ratios 4.6 to 8 per halving), the
     /// stiff modes as with the linear form. Computed as the linear form's
     /// x(h) (needed for x(h/2) anyway) plus
-    /// `(Psi2 - Psi3) (4 d(h/2) - 2 d(0))`, the same sum regrouped: four
-    /// products by the Psi (Psi1 and Psi2 on d(0), Psi2 and Psi3 on the
-    /// combination), not seven.
+    /// `(Psi2 - Psi3) (4 d(h/2) - 2 d(0))`, the same sum regrouped: two
+    /// sums by Horner's scheme (J0 - J1 on d(0), J1 - J2 on the
+    /// combination), each one product by Phi_e and its block solves.
     ///
     /// Per step, besides the end's exponential and its correction: the
     /// start's rows of q'' are those of the step replaced (the previous
