@@ -214,7 +214,7 @@ fn the_locked_wing_steps_with_the_locked_configurations_matrices() {
             worst = worst.max((energy(&m) - e0).abs() / e0);
         }
         let (step, _) = m.out_of_plane().unwrap().cache_keys();
-        let (at, _, _): (Schedule, f64, u32) = step.unwrap();
+        let at: Schedule = step.unwrap().schedule;
         println!("tolerance {tolerance}: energy {e0:e} J, largest relative drift {worst:e}; matrices at theta1 {}, phi {}", at.theta1, at.phi);
         assert_eq!((at.theta1, at.phi), (p.lock_theta1, p.lock_phi));
         assert!(

@@ -514,12 +514,16 @@ fn a_state_taken_with_lagging_caches_continues_bit_for_bit_with_the_schedule_tol
     let saved = m.serialize();
     let mut b = deployed(&p);
     b.deserialize(&saved).unwrap();
-    for _ in 0..20 {
+    // (Past HELD_AFTER steps at 150.5 m/s, where both discretize at it:
+    // at the same step, since the count of held steps is in the state.)
+    let held = foldingwing::timedomain::outofplane::HELD_AFTER as usize;
+    for _ in 0..held + 10 {
         m.do_step(t, h, &mut VecLogger::default()).unwrap();
         b.do_step(t, h, &mut VecLogger::default()).unwrap();
         t += h;
         assert_eq!(m.get_real(vr::AERO_LIFT), b.get_real(vr::AERO_LIFT));
     }
+    assert_eq!(m.out_of_plane().unwrap().recomputed, n0 + 1);
     assert_eq!(m.out_of_plane().unwrap().x(), b.out_of_plane().unwrap().x());
 }
 
@@ -1051,6 +1055,47 @@ fn a_jump_from_held_inputs_is_discretized_at_the_new_schedule() {
         o.recomputed, 3,
         "at s0, at s1, and the switch to the modal step"
     );
+    assert!(o.is_modal(), "the held schedule is served exactly");
+}
+
+/// Inputs held after a move within the tolerance (m = 10, tolerance
+/// 0.03, V up by half the tolerance from held inputs): the cached step
+/// serves the new schedule, corrected, for HELD_AFTER steps, then it is
+/// discretized at it; the held steps are then exact and turn modal after
+/// MODAL_AFTER of them, as with the inputs held from the start. Before
+/// 2026-12 the corrected step served such a hold for good (never exact,
+/// never modal: some 7 us per step instead of under 1 us).
+#[test]
+fn a_schedule_held_after_a_move_is_discretized_at_itself() {
+    use foldingwing::timedomain::outofplane::{OutOfPlane, HELD_AFTER, MODAL_AFTER};
+    let Some(m) = reduced_shipped(10) else {
+        return;
+    };
+    let s0 = bench_schedule(&Params::default());
+    let s1 = Schedule {
+        speed: s0.speed * (1.0 + 0.5 * 0.03),
+        ..s0
+    };
+    let mut o = OutOfPlane::new(m);
+    o.tolerance = 0.03;
+    let moved = 5;
+    let key = |o: &OutOfPlane| o.cache_keys().0.unwrap();
+    outputs_along(&mut o, 0..=moved + HELD_AFTER as usize - 1, |i| {
+        if i < moved {
+            s0
+        } else {
+            s1
+        }
+    });
+    assert_eq!(o.recomputed, 1, "s1 served at s0's step, corrected");
+    assert_eq!(key(&o).held, Some((s1, HELD_AFTER)));
+    o.advance(1e-3, &s1, &incidence_and_load()).unwrap();
+    assert_eq!(o.recomputed, 2, "discretized at the held schedule");
+    assert_eq!((key(&o).schedule, key(&o).held), (s1, None));
+    for _ in 0..MODAL_AFTER + 1 {
+        o.advance(1e-3, &s1, &incidence_and_load()).unwrap();
+    }
+    assert_eq!(o.recomputed, 3, "and the switch to the modal step");
     assert!(o.is_modal(), "the held schedule is served exactly");
 }
 

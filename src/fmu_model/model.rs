@@ -15,7 +15,7 @@ use crate::model::params::Params;
 use crate::structure::{PlateId, WingStructure};
 use crate::timedomain::database::{self, load_or_build, shape_hash, DatabaseOptions};
 use crate::timedomain::outofplane::{
-    Forcing, OutOfPlane, OutOfPlaneModel, Outputs, Schedule, TRANSONIC_BAND,
+    Forcing, OutOfPlane, OutOfPlaneModel, Outputs, Schedule, StepKey, HELD_AFTER, TRANSONIC_BAND,
 };
 use nalgebra::{DMatrix, Vector3};
 use std::collections::HashMap;
@@ -201,8 +201,10 @@ const STATE_MAGIC: &[u8; 4] = b"FWMS";
 /// 2: the out-of-plane parameters, the aeroelastic request and the
 /// out-of-plane states; 3: with the count of exact repeats of the cached
 /// step (which decides whether the stored states are modal coordinates);
-/// 4: with `aeroelastic.modes`; 5: with `aeroelastic.deployment_step`.
-const STATE_VERSION: u16 = 5;
+/// 4: with `aeroelastic.modes`; 5: with `aeroelastic.deployment_step`;
+/// 6: with the schedule held and served corrected, and for how many steps
+/// (`HELD_AFTER`).
+const STATE_VERSION: u16 = 6;
 
 /// Models built in this process, by the database's hash and
 /// `aeroelastic.modes`: an FMU reset per case of a sweep builds the
@@ -1020,8 +1022,8 @@ impl Fmi2Model for FoldingWing {
             // good (issue 7: the deployed wing kept those of short of the
             // locks).
             if at_rest {
-                if let (Some((at, _, _)), _) = oop.cache_keys() {
-                    if (at.theta1, at.phi) != (schedule.theta1, schedule.phi) {
+                if let (Some(key), _) = oop.cache_keys() {
+                    if (key.schedule.theta1, key.schedule.phi) != (schedule.theta1, schedule.phi) {
                         oop.invalidate();
                     }
                 }
@@ -1119,11 +1121,21 @@ impl Fmi2Model for FoldingWing {
                 };
                 match step {
                     None => out.push(0),
-                    Some((s, h, repeats)) => {
+                    Some(key) => {
                         out.push(1);
-                        put_schedule(&mut out, &s);
-                        out.extend_from_slice(&h.to_le_bytes());
-                        out.extend_from_slice(&repeats.to_le_bytes());
+                        put_schedule(&mut out, &key.schedule);
+                        out.extend_from_slice(&key.h.to_le_bytes());
+                        out.extend_from_slice(&key.repeats.to_le_bytes());
+                        // (How long the current schedule has been held,
+                        // corrected: where the step settles on it.)
+                        match key.held {
+                            None => out.push(0),
+                            Some((s, k)) => {
+                                out.push(1);
+                                put_schedule(&mut out, &s);
+                                out.extend_from_slice(&k.to_le_bytes());
+                            }
+                        }
                     }
                 }
                 match maps {
@@ -1273,7 +1285,24 @@ impl Fmi2Model for FoldingWing {
                         }
                         let repeats =
                             u32::from_le_bytes(r.take::<4>().ok_or_else(|| bad("truncated"))?);
-                        Some((s, h, repeats))
+                        let held = match schedule(&mut r)? {
+                            Some(at) => {
+                                let k = u32::from_le_bytes(
+                                    r.take::<4>().ok_or_else(|| bad("truncated"))?,
+                                );
+                                if !(1..=HELD_AFTER).contains(&k) {
+                                    return Err(bad("corrupted out-of-plane hold count"));
+                                }
+                                Some((at, k))
+                            }
+                            None => None,
+                        };
+                        Some(StepKey {
+                            schedule: s,
+                            h,
+                            repeats,
+                            held,
+                        })
                     }
                     None => None,
                 };

@@ -770,6 +770,10 @@ struct Step {
     /// How many steps in a row, up to [`MODAL_AFTER`], reused it with
     /// exactly its schedule (a schedule tolerance's lag does not count).
     repeats: u32,
+    /// The schedule that the step served, corrected, at the last steps in
+    /// a row, and how many (up to [`HELD_AFTER`]); None after a step at
+    /// its own schedule.
+    held: Option<(Schedule, u32)>,
     map: Map,
     /// Steady generalized forces per unit incidence and dynamic pressure.
     f_alpha: DVector<f64>,
@@ -1044,6 +1048,29 @@ enum Map {
 /// 60 ms against 12 us), so it is not spent on schedules that change
 /// every few steps.
 pub const MODAL_AFTER: u32 = 500;
+
+/// A schedule that a step served within the tolerance, corrected, this
+/// many steps in a row (the inputs held after they moved) is discretized
+/// at itself at the next step: from then on the held steps are exact (and
+/// turn modal after [`MODAL_AFTER`] more), where the cached step would
+/// have corrected every one of them for as long as the hold lasts (about
+/// 7 us per step at m = 10, under 1 us exact and modal). 50 corrected
+/// steps cost about one exponential at m = 10.
+pub const HELD_AFTER: u32 = 50;
+
+/// Where the cached step was computed ([`OutOfPlane::cache_keys`]): what
+/// [`OutOfPlane::restore_caches`] needs to compute it again and continue
+/// bit for bit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepKey {
+    pub schedule: Schedule,
+    pub h: f64,
+    /// Exact repeats, up to [`MODAL_AFTER`] (modal there).
+    pub repeats: u32,
+    /// The schedule held and served corrected, and for how many steps
+    /// ([`HELD_AFTER`]).
+    pub held: Option<(Schedule, u32)>,
+}
 
 /// The modal step is used only if its transition `V exp(L h) V^-1` and
 /// input map match the dense exponential's to this fraction of the
@@ -1770,6 +1797,19 @@ impl OutOfPlane {
             Some(st) if !fresh && st.repeats >= MODAL_AFTER => st.repeats,
             _ => 0,
         };
+        // Served corrected at the same schedule as at the step before:
+        // the count of such steps in a row, this one included (0 for a
+        // step at its own schedule or a fresh one).
+        let held = match &self.step {
+            Some(st) if !fresh && !exact => match st.held {
+                Some((at, k)) if at == *s => k + 1,
+                _ => 1,
+            },
+            _ => 0,
+        };
+        // (The schedule held [`HELD_AFTER`] steps: discretized at itself.)
+        let settle = held > HELD_AFTER;
+        let repeats = if settle { 0 } else { repeats };
         let upgrade = !fresh
             && repeats == MODAL_AFTER
             && matches!(
@@ -1783,7 +1823,7 @@ impl OutOfPlane {
         // A new discretization takes the state into its representation;
         // both are kept aside until the step has succeeded.
         let mut staged = None;
-        if fresh || upgrade {
+        if fresh || upgrade || settle {
             // (Ahead of the motion when the step is corrected within a
             // tolerance: [`Schedule::ahead`].)
             let (key_s, key_h) = match (&self.step, upgrade) {
@@ -1791,13 +1831,16 @@ impl OutOfPlane {
                 // (Not after a hold: a jump from held inputs is placed
                 // at the new schedule, which may then be held in turn and
                 // be served exactly, and turn modal.)
-                (Some(st), false) if self.tolerance > 0.0 && self.order > 0 && st.repeats == 0 => {
+                (Some(st), false)
+                    if !settle && self.tolerance > 0.0 && self.order > 0 && st.repeats == 0 =>
+                {
                     (s.ahead(&st.schedule, db, self.tolerance), h)
                 }
                 _ => (*s, h),
             };
             let (mut step, inverse) = self.discretize(key_h, &key_s, upgrade, self.order > 0)?;
             step.repeats = repeats;
+            step.held = (step.schedule != *s).then_some((*s, 1));
             let x = self.x();
             let state = match inverse {
                 Some(inv) => inv * x,
@@ -1805,7 +1848,7 @@ impl OutOfPlane {
             };
             staged = Some((Box::new(step), state));
         }
-        let fresh = fresh || upgrade;
+        let fresh = fresh || upgrade || settle;
         let (st, state) = match &staged {
             Some((st, state)) => (&**st, state),
             None => (self.step.as_deref().expect("not fresh"), &self.state),
@@ -2002,7 +2045,11 @@ impl OutOfPlane {
                 self.generation.0 += 1;
                 self.recomputed += 1;
             }
-            None => self.step.as_mut().expect("not fresh").repeats = repeats,
+            None => {
+                let st = self.step.as_mut().expect("not fresh");
+                st.repeats = repeats;
+                st.held = (held > 0).then_some((*s, held));
+            }
         }
         if partial {
             let w = &mut self.work;
@@ -2318,6 +2365,7 @@ impl OutOfPlane {
                 schedule: *s,
                 h,
                 repeats: 0,
+                held: None,
                 map: Map::Modal {
                     basis: modes.basis,
                     blocks: modes.blocks,
@@ -2340,6 +2388,7 @@ impl OutOfPlane {
                 schedule: *s,
                 h,
                 repeats: 0,
+                held: None,
                 map: Map::Dense { transition, input },
                 f_alpha,
                 correction,
@@ -2434,9 +2483,14 @@ impl OutOfPlane {
     /// ([`Self::restore_caches`]); the output maps follow from it and the
     /// schedule of the outputs ([`Self::outputs`]), and their key only
     /// spares recomputing them.
-    pub fn cache_keys(&self) -> (Option<(Schedule, f64, u32)>, Option<Schedule>) {
+    pub fn cache_keys(&self) -> (Option<StepKey>, Option<Schedule>) {
         (
-            self.step.as_ref().map(|st| (st.schedule, st.h, st.repeats)),
+            self.step.as_ref().map(|st| StepKey {
+                schedule: st.schedule,
+                h: st.h,
+                repeats: st.repeats,
+                held: st.held,
+            }),
             self.maps.as_ref().map(|m| m.schedule),
         )
     }
@@ -2447,15 +2501,21 @@ impl OutOfPlane {
     /// not converted).
     pub fn restore_caches(
         &mut self,
-        step: Option<(Schedule, f64, u32)>,
+        step: Option<StepKey>,
         maps: Option<Schedule>,
     ) -> Result<(), String> {
         self.step = match step {
-            Some((s, h, repeats)) => {
+            Some(StepKey {
+                schedule: s,
+                h,
+                repeats,
+                held,
+            }) => {
                 let mut st = self
                     .discretize(h, &s, repeats >= MODAL_AFTER, self.order > 0)?
                     .0;
                 st.repeats = repeats.min(MODAL_AFTER);
+                st.held = held.map(|(at, k)| (at, k.min(HELD_AFTER)));
                 Some(Box::new(st))
             }
             None => None,
