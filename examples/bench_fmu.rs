@@ -15,6 +15,10 @@
 //!   for that step size and, after `MODAL_AFTER` steps with the same
 //!   schedule, the modal decomposition);
 //! - deployed, V and rho changed at every step;
+//! - deployed, inputs held after V and rho moved (as in the case before,
+//!   for `MOVE` s, not timed): the cached step serves the held schedule
+//!   corrected for `HELD_AFTER` steps, then it is discretized there (and
+//!   turns modal after `MODAL_AFTER` more);
 //! - during the deployment (0 to 0.2 s).
 //!
 //! With a third argument, a database file (say a minimum-state one,
@@ -79,10 +83,14 @@ const OUTPUTS: [&str; 5] = [
     "root.moment_x",
 ];
 
+/// How long V and rho move before the held case's inputs are held, s.
+const MOVE: f64 = 0.1;
+
 #[derive(Clone, Copy, PartialEq)]
 enum Case {
     Constant,
     Varying,
+    Held,
     Deploying,
 }
 
@@ -198,9 +206,26 @@ fn run(
             t = 0.195 + (i + 1) as f64 * h;
         }
     }
+    let per = (H / h).round() as usize;
+    // The held case's inputs: those of the Varying case at its last
+    // communication point before MOVE.
+    let held = inputs(((MOVE / H).round() - 1.0) * H);
+    if case == Case::Held {
+        for i in 0..(MOVE / h).round() as usize {
+            let (v, rho) = inputs((i / per) as f64 * H);
+            let v = if dense {
+                v * (1.0 + f64::EPSILON * (i % 2) as f64)
+            } else {
+                v
+            };
+            w.set_real(&vr_in, &[v, rho])?;
+            w.do_step(t, h)?;
+            t += h;
+        }
+        w.set_real(&vr_in, &[held.0, held.1])?;
+    }
     let t0 = t;
     let steps = (span / h).round() as usize;
-    let per = (H / h).round() as usize;
     let mut out = vec![0.0; OUTPUTS.len()];
     let mut samples = Vec::new();
     let (start, cpu0) = (Instant::now(), cpu_seconds());
@@ -211,10 +236,10 @@ fn run(
             w.set_real(&vr_in, &[v, rho])?;
         }
         if dense {
-            let v = if case == Case::Varying {
-                inputs((i / per) as f64 * H).0
-            } else {
-                250.0
+            let v = match case {
+                Case::Varying => inputs((i / per) as f64 * H).0,
+                Case::Held => held.0,
+                _ => 250.0,
             };
             w.set_real(&vr_in[..1], &[v * (1.0 + f64::EPSILON * (i % 2) as f64)])?;
         }
@@ -513,6 +538,11 @@ fn main() -> Result<(), Error> {
             Case::Varying,
             "deployed, V and rho every step",
             varying_span(span),
+        ),
+        (
+            Case::Held,
+            "deployed, inputs held after V and rho moved",
+            span,
         ),
         (Case::Deploying, "during the deployment (0 to 0.2 s)", 0.2),
     ] {
