@@ -152,6 +152,14 @@ fn instance<'a>(
     if let Some(scheme) = SCHEME.with(|s| s.get()) {
         w.set("aeroelastic.deployment_step", f64::from(scheme))?;
     }
+    // FOLDWING_BENCH_CORRECTION=5: that `aeroelastic.correction_order` for
+    // the runs within a schedule tolerance (not the references, nor the
+    // exact schedule).
+    if let Some(order) = env_list("FOLDWING_BENCH_CORRECTION").and_then(|v| v.first().copied()) {
+        if tolerance > 1e-9 && aeroelastic {
+            w.set("aeroelastic.correction_order", f64::from(order))?;
+        }
+    }
     w.set("V", 250.0)?;
     w.set("rho", 1.1)?;
     w.set("alpha", 0.02)?;

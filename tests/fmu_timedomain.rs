@@ -1058,6 +1058,152 @@ fn a_jump_from_held_inputs_is_discretized_at_the_new_schedule() {
     assert!(o.is_modal(), "the held schedule is served exactly");
 }
 
+/// Order STIFF (the stiff pairs' free motion exponentiated at the current
+/// schedule) against the cubic (order 4, the default), both against the
+/// exact exponential at every step's own schedule (tolerance 0, an
+/// independent path that never evaluates a correction): m = 10, 300 steps
+/// at 250 m/s, then 400 with V = 250 + 20 sin(4 pi t) and rho falling 5 %
+/// per second (`bench_fmu`'s manoeuvre), tolerance 0.03. Measured:
+/// tip.deflection 1.4e-7 against 3.3e-7, aero.lift 7.3e-8 against
+/// 2.2e-7, alpha1 4.0e-7 against 4.3e-6 of their largest.
+#[test]
+fn the_stiff_pairs_exponentiated_follow_the_exact_exponential_closer_than_the_cubic() {
+    use foldingwing::timedomain::outofplane::{OutOfPlane, CUBIC, STIFF};
+    let Some(m) = reduced_shipped(10) else {
+        return;
+    };
+    let s0 = bench_schedule(&Params::default());
+    let warm = 300;
+    let schedule = |i: usize| {
+        let t = i.saturating_sub(warm) as f64 * 1e-3;
+        Schedule {
+            speed: 250.0 + 20.0 * (4.0 * PI * t).sin(),
+            density: 1.1 * (1.0 - 0.05 * t),
+            ..s0
+        }
+    };
+    let run = |tolerance: f64, order: u8| {
+        let mut o = OutOfPlane::new(m.clone());
+        o.tolerance = tolerance;
+        o.order = order;
+        let y = outputs_along(&mut o, 0..=warm + 400, schedule);
+        y.map(|v| v[warm..].to_vec())
+    };
+    let exact = run(0.0, CUBIC);
+    let error = |y: &[Vec<f64>; 3]| -> [f64; 3] {
+        std::array::from_fn(|k| relative_error(&y[k], &exact[k]))
+    };
+    let cubic = error(&run(0.03, CUBIC));
+    let stiff = error(&run(0.03, STIFF));
+    println!(
+        "tip, lift, alpha1: stiff pairs {:.1e} {:.1e} {:.1e}, cubic {:.1e} {:.1e} {:.1e}",
+        stiff[0], stiff[1], stiff[2], cubic[0], cubic[1], cubic[2]
+    );
+    assert!(stiff[2] < 0.2 * cubic[2], "alpha1 {stiff:?} {cubic:?}");
+    assert!(
+        stiff[0] < cubic[0] && stiff[1] < cubic[1],
+        "{stiff:?} {cubic:?}"
+    );
+    assert!(stiff.iter().all(|&e| e < 1e-6), "{stiff:?}");
+}
+
+/// `aeroelastic.correction_order` through the FMU (the coarse model, the
+/// default tolerance): 4 by default; 5 is kept in the state (a restored
+/// instance reports it and continues bit for bit, V and rho changing at
+/// every step), and a change drops the cached step (the next one is
+/// discretized at the new order, as a restored state would be).
+#[test]
+fn the_correction_order_is_kept_in_the_state_and_a_change_rediscretizes() {
+    let p = Params::default();
+    let mut m = deployed(&p);
+    assert_eq!(m.get_integer(vr::CORRECTION_ORDER), 4);
+    let h = 1e-3;
+    let inputs = |m: &mut FoldingWing, i: usize| {
+        let t = i as f64 * h;
+        m.set_real(vr::V, 250.0 + 20.0 * (4.0 * PI * t).sin());
+        m.set_real(vr::RHO, 1.1 * (1.0 - 0.05 * t));
+    };
+    m.set_real(vr::ALPHA, 0.02);
+    let mut t = m.time();
+    for i in 0..20 {
+        inputs(&mut m, i);
+        m.do_step(t, h, &mut VecLogger::default()).unwrap();
+        t += h;
+    }
+    let n0 = m.out_of_plane().unwrap().recomputed;
+    m.set_integer(vr::CORRECTION_ORDER, 5);
+    inputs(&mut m, 20);
+    m.do_step(t, h, &mut VecLogger::default()).unwrap();
+    t += h;
+    assert_eq!(
+        m.out_of_plane().unwrap().recomputed,
+        n0 + 1,
+        "discretized at order 5"
+    );
+    for i in 21..40 {
+        inputs(&mut m, i);
+        m.do_step(t, h, &mut VecLogger::default()).unwrap();
+        t += h;
+    }
+    let saved = m.serialize();
+    let mut b = deployed(&p);
+    b.deserialize(&saved).unwrap();
+    assert_eq!(b.get_integer(vr::CORRECTION_ORDER), 5);
+    for i in 40..80 {
+        inputs(&mut m, i);
+        inputs(&mut b, i);
+        m.do_step(t, h, &mut VecLogger::default()).unwrap();
+        b.do_step(t, h, &mut VecLogger::default()).unwrap();
+        t += h;
+        assert_eq!(m.get_real(vr::ALPHA1), b.get_real(vr::ALPHA1));
+    }
+    assert_eq!(m.out_of_plane().unwrap().x(), b.out_of_plane().unwrap().x());
+}
+
+/// With `aeroelastic.correction_order` = 0 (the cached matrices frozen)
+/// from the start, a state saved after the deployment continues bit for
+/// bit while V moves within the tolerance. (A state saved right after a
+/// moving step, whose step about the end carries its correction at every
+/// order, is the case `advance` guards by using no correction at order
+/// 0; this test does not reach it: the wing has been at rest since
+/// 0.125 s.)
+#[test]
+fn order_zero_after_the_deployment_restores_bit_for_bit() {
+    let p = Params::default();
+    let mut m = FoldingWing::instantiate(&InstantiateContext::default())
+        .unwrap()
+        .with_model(model(&p));
+    m.set_integer(vr::CORRECTION_ORDER, 0);
+    m.setup_experiment(0.0, None);
+    m.set_real(vr::V, 250.0);
+    m.set_real(vr::RHO, 1.1);
+    m.set_real(vr::ALPHA, 0.02);
+    m.exit_initialization(&mut VecLogger::default()).unwrap();
+    let mut t = 0.0;
+    while t < 0.2 - 1e-12 {
+        m.do_step(t, 0.005, &mut VecLogger::default()).unwrap();
+        t += 0.005;
+    }
+    assert!(m.get_boolean(vr::DEPLOYED));
+    let h = 1e-3;
+    let mut b = m.clone();
+    let saved = m.serialize();
+    b.deserialize(&saved).unwrap();
+    for i in 0..20 {
+        let v = 250.0 * (1.0 + 0.001 * i as f64);
+        m.set_real(vr::V, v);
+        b.set_real(vr::V, v);
+        m.do_step(t, h, &mut VecLogger::default()).unwrap();
+        b.do_step(t, h, &mut VecLogger::default()).unwrap();
+        t += h;
+        assert_eq!(
+            m.get_real(vr::AERO_LIFT),
+            b.get_real(vr::AERO_LIFT),
+            "step {i}"
+        );
+    }
+}
+
 /// Inputs held after a move within the tolerance (m = 10, tolerance
 /// 0.03, V up by half the tolerance from held inputs): the cached step
 /// serves the new schedule, corrected, for HELD_AFTER steps, then it is

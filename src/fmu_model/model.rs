@@ -175,8 +175,10 @@ pub struct FoldingWing {
     modes: u32,
     /// `aeroelastic.folded_modes`: the folded wing's modes added.
     folded_modes: u32,
-    /// `aeroelastic.deployment_step`: 0, 1 or 2.
+    /// `aeroelastic.deployment_step`: 0 to 3.
     deployment_step: u8,
+    /// `aeroelastic.correction_order`: 0 to 5 (`OutOfPlane::order`).
+    correction_order: u8,
     given: Option<Given>,
     /// The out-of-plane motion, when the aeroelastic model runs.
     out_of_plane: Option<OutOfPlane>,
@@ -203,7 +205,7 @@ const STATE_MAGIC: &[u8; 4] = b"FWMS";
 /// step (which decides whether the stored states are modal coordinates);
 /// 4: with `aeroelastic.modes`; 5: with `aeroelastic.deployment_step`;
 /// 6: with the schedule held and served corrected, and for how many steps
-/// (`HELD_AFTER`).
+/// (`HELD_AFTER`), and `aeroelastic.correction_order`.
 const STATE_VERSION: u16 = 6;
 
 /// Models built in this process, by the database's hash and
@@ -265,6 +267,7 @@ impl FoldingWing {
             modes: 0,
             folded_modes: 0,
             deployment_step: variables::DEPLOYMENT_STEP as u8,
+            correction_order: variables::CORRECTION_ORDER as u8,
             given: None,
             out_of_plane: None,
             transonic: false,
@@ -373,6 +376,7 @@ impl FoldingWing {
         self.early_tried = true;
         if let Ok(Some(mut oop)) = self.build_out_of_plane(&mut NullLogger) {
             oop.tolerance = self.schedule_tolerance;
+            oop.order = self.correction_order;
             self.out_of_plane = Some(oop);
             self.early = true;
             self.cached = None;
@@ -853,7 +857,12 @@ impl Fmi2Model for FoldingWing {
         if r == vr::SCHEDULE_TOLERANCE {
             self.schedule_tolerance = value;
             if let Some(oop) = &mut self.out_of_plane {
+                let stiff = oop.stiff();
                 oop.tolerance = value;
+                if oop.stiff() != stiff {
+                    // (As for aeroelastic.correction_order.)
+                    oop.invalidate();
+                }
             }
         } else if let Some(v) = input_slot(&mut self.inputs, r) {
             *v = value;
@@ -886,6 +895,7 @@ impl Fmi2Model for FoldingWing {
             vr::AEROELASTIC_MODES => self.modes as i32,
             vr::AEROELASTIC_FOLDED_MODES => self.folded_modes as i32,
             vr::DEPLOYMENT_STEP => i32::from(self.deployment_step),
+            vr::CORRECTION_ORDER => i32::from(self.correction_order),
             _ => 0,
         }
     }
@@ -902,6 +912,20 @@ impl Fmi2Model for FoldingWing {
         } else if r == vr::DEPLOYMENT_STEP {
             // (The table's range, 0 to 2, is checked before.)
             self.deployment_step = value.clamp(0, 3) as u8;
+        } else if r == vr::CORRECTION_ORDER {
+            // (The table's range, 0 to 5, is checked before.)
+            let order = value.clamp(0, 5) as u8;
+            if let Some(oop) = self
+                .out_of_plane
+                .as_mut()
+                .filter(|_| order != self.correction_order)
+            {
+                // (The next step discretizes at the new order, as a state
+                // restored with it would.)
+                oop.order = order;
+                oop.invalidate();
+            }
+            self.correction_order = order;
         }
     }
 
@@ -914,6 +938,7 @@ impl Fmi2Model for FoldingWing {
         self.out_of_plane = self.build_out_of_plane(logger)?;
         if let Some(oop) = &mut self.out_of_plane {
             oop.tolerance = self.schedule_tolerance;
+            oop.order = self.correction_order;
         }
         self.transonic = false;
         self.cached = None;
@@ -1098,6 +1123,7 @@ impl Fmi2Model for FoldingWing {
         out.extend_from_slice(&self.modes.to_le_bytes());
         out.extend_from_slice(&self.folded_modes.to_le_bytes());
         out.push(self.deployment_step);
+        out.push(self.correction_order);
         // (A model built early for the outputs is no state: at rest, and
         // built again from the parameters when they are read.)
         match self.out_of_plane.as_ref().filter(|_| !self.early) {
@@ -1211,6 +1237,10 @@ impl Fmi2Model for FoldingWing {
             [o @ 0..=3] => o,
             _ => return Err(bad("values out of range")),
         };
+        restored.correction_order = match r.take::<1>().ok_or_else(|| bad("truncated"))? {
+            [o @ 0..=5] => o,
+            _ => return Err(bad("values out of range")),
+        };
         if restored.modes > variables::MAX_MODES as u32
             || restored.folded_modes > variables::MAX_MODES as u32
         {
@@ -1243,6 +1273,7 @@ impl Fmi2Model for FoldingWing {
                 }
                 let mut oop = OutOfPlane::new(mine.model.clone());
                 oop.tolerance = restored.schedule_tolerance;
+                oop.order = restored.correction_order;
                 for v in oop.stored_state_mut().iter_mut() {
                     *v = r.f64().ok_or_else(|| bad("truncated"))?;
                     if !v.is_finite() {

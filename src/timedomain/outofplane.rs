@@ -25,8 +25,9 @@
 //! cached and recomputed only when h or the schedule changes beyond the
 //! schedule tolerance; within it the step is corrected to the current
 //! schedule by exponential time differencing ([`Correction`]: by default
-//! the state over the step is a cubic Hermite form, [`CUBIC`]; ETD2RK's
-//! linear one as an option).
+//! the state over the step is a cubic Hermite form, [`CUBIC`]; with
+//! [`STIFF`] the stiff pairs' free motion is exponentiated at the current
+//! schedule besides, [`StiffPairs`]; ETD2RK's linear one as an option).
 //!
 //! **Forcing** (generalized forces, N or N.m per coordinate):
 //! - the steady incidence alpha: `q_d alpha Q_alpha` with Q_alpha the
@@ -852,9 +853,135 @@ impl Accel {
 struct Correction {
     accel: Accel,
     solve: BlockSolve,
+    /// With order [`STIFF`]: the stiff pairs of A0.
+    stiff: Option<Box<StiffPairs>>,
     /// V^-1 when the step is modal (the sums are formed in x, the state is
     /// in the modal coordinates: `zeta = V^-1 x`).
     inverse: Option<DMatrix<f64>>,
+}
+
+/// The stiff oscillatory pairs of A0 (|lambda| h above [`STIFF_TURN`]),
+/// from its real modal form: V_k (states x 2, columns of V), W_k (2 x
+/// states, rows of V^-1) and L_k = W_k A0 V_k. Over a step served at
+/// another schedule their free motion turns by up to 15 rad, which no
+/// polynomial in s follows, and the schedule's move shifts their
+/// eigenvalues by amounts whose second order matters (docs/timedomain.md,
+/// "What the cubic's error is made of"). So the step takes it out of the
+/// state, x_p the current fixed point (q = Kbar^-1 g, q' = 0, x_L = 0)
+/// and zeta_k = W_k (x - x_p): the corrected step of x - sum_k V_k zeta_k,
+/// plus sum_k V_k exp((L_k + W_k dA V_k) h) zeta_k (their coupling into
+/// the other modes, of first order, is left out).
+#[derive(Clone, Debug)]
+struct StiffPairs {
+    v: DMatrix<f64>,
+    w: DMatrix<f64>,
+    l: Vec<[f64; 4]>,
+}
+
+impl StiffPairs {
+    /// The stiff pairs of `a` at the step `h`; None without any (or where
+    /// the real modal form fails).
+    fn new(a: &DMatrix<f64>, h: f64) -> Option<Self> {
+        let m = real_modes(a, 1e12)?;
+        let mut cols = Vec::new();
+        let mut l = Vec::new();
+        for (&(o, size), b) in m.blocks.iter().zip(&m.matrices) {
+            if size != 2 {
+                continue;
+            }
+            let disc = 0.25 * (b[0] - b[3]).powi(2) + b[1] * b[2];
+            let det = b[0] * b[3] - b[1] * b[2];
+            if disc >= 0.0 || det.sqrt() * h <= STIFF_TURN {
+                continue;
+            }
+            cols.push(o);
+            l.push([b[0], b[1], b[2], b[3]]);
+        }
+        if cols.is_empty() {
+            return None;
+        }
+        let ns = a.nrows();
+        let mut v = DMatrix::zeros(ns, 2 * cols.len());
+        let mut w = DMatrix::zeros(2 * cols.len(), ns);
+        for (k, &o) in cols.iter().enumerate() {
+            v.columns_mut(2 * k, 2).copy_from(&m.basis.columns(o, 2));
+            w.rows_mut(2 * k, 2).copy_from(&m.inverse.rows(o, 2));
+        }
+        Some(StiffPairs { v, w, l })
+    }
+}
+
+/// The split of [`StiffPairs`] for the step from `x` (forces `g`, the
+/// current schedule's `at`): (x - sum_k V_k zeta_k, sum_k V_k exp((L_k +
+/// W_k dA V_k) h) zeta_k).
+fn stiff_split(
+    sp: &StiffPairs,
+    c: &Correction,
+    at: &Accel,
+    x: &DVector<f64>,
+    g: &DVector<f64>,
+    h: f64,
+) -> (DVector<f64>, DVector<f64>) {
+    let n = at.rows_t.ncols();
+    let ns = x.len();
+    // x_p: q = Kbar^-1 g (rows_t's first n rows are -Kbar^T).
+    let kbar = -at.rows_t.rows(0, n).transpose();
+    let mut free = x.clone();
+    if let Some(lu) = SmallLu::new(&kbar) {
+        let mut q = g.as_slice().to_vec();
+        let mut work = vec![0.0; n];
+        lu.solve_in_place(&mut q, &mut work);
+        for (f, q) in free.as_mut_slice()[..n].iter_mut().zip(&q) {
+            *f -= q;
+        }
+    }
+    let zeta = &sp.w * &free;
+    let mut out = DVector::zeros(ns);
+    let mut dx = DVector::zeros(ns - n);
+    let mut qa = DVector::zeros(n);
+    let mut col = DVector::zeros(ns);
+    for (k, l) in sp.l.iter().enumerate() {
+        let mut dl = [0.0; 4];
+        for j in 0..2 {
+            col.copy_from(&sp.v.column(2 * k + j));
+            perturbation(&c.accel, at, &col, None, &mut dx, &mut qa);
+            for i in 0..2 {
+                dl[2 * i + j] = sp.w.row(2 * k + i).columns(n, ns - n).dot(&dx.transpose());
+            }
+        }
+        let m = [l[0] + dl[0], l[1] + dl[1], l[2] + dl[2], l[3] + dl[3]];
+        let e = exp2(m, h);
+        let (z0, z1) = (zeta[2 * k], zeta[2 * k + 1]);
+        let y = [e[0] * z0 + e[1] * z1, e[2] * z0 + e[3] * z1];
+        out.axpy(y[0], &sp.v.column(2 * k), 1.0);
+        out.axpy(y[1], &sp.v.column(2 * k + 1), 1.0);
+    }
+    let xr = x - &sp.v * &zeta;
+    (xr, out)
+}
+
+/// exp(M h) of the 2 x 2 `m` (row-major): e^(t h) (cosh(s h) I +
+/// sinh(s h) / s (M - t I)), t = tr M / 2, s^2 = ((m00 - m11) / 2)^2 +
+/// m01 m10 (s imaginary for a complex pair: cos and sin).
+fn exp2(m: [f64; 4], h: f64) -> [f64; 4] {
+    let t = 0.5 * (m[0] + m[3]);
+    let disc = 0.25 * (m[0] - m[3]).powi(2) + m[1] * m[2];
+    let (c, sh) = if disc < 0.0 {
+        let w = (-disc).sqrt();
+        ((w * h).cos(), (w * h).sin() / w)
+    } else if disc > 0.0 {
+        let w = disc.sqrt();
+        ((w * h).cosh(), (w * h).sinh() / w)
+    } else {
+        (1.0, h)
+    };
+    let e = (t * h).exp();
+    [
+        e * (c + sh * (m[0] - t)),
+        e * sh * m[1],
+        e * sh * m[2],
+        e * (c + sh * (m[3] - t)),
+    ]
 }
 
 /// A0 z = y by A0's blocks (the rows of q, q'' and of the lags,
@@ -1013,6 +1140,15 @@ impl Horner {
 /// state over the step by the cubic Hermite form through x(0), x'(0) and
 /// the predicted x(h), x'(h) (see [`OutOfPlane::advance`]).
 pub const CUBIC: u8 = 4;
+
+/// The order of [`OutOfPlane::order`] that adds to the cubic correction
+/// the stiff pairs' free motion, exponentiated at the current schedule
+/// ([`StiffPairs`]).
+pub const STIFF: u8 = 5;
+
+/// A pair of A0's real modal form is stiff, for [`StiffPairs`], when its
+/// |lambda| h exceeds this.
+pub const STIFF_TURN: f64 = 4.0;
 
 /// How a step maps the stored state (see [`OutOfPlane::stored_state`]).
 #[derive(Clone, Debug)]
@@ -1426,7 +1562,9 @@ pub struct OutOfPlane {
     /// cubic over the step: on the shipped model, V and rho changing at
     /// every step (`bench_fmu`), 4 to 50 times closer to the exact
     /// exponential at each step's schedule than ETD2RK for some 30 % more
-    /// time per step (docs/timedomain.md, "Cubic correction").
+    /// time per step (docs/timedomain.md, "Cubic correction"); [`STIFF`]
+    /// the cubic with the stiff pairs' free motion exponentiated
+    /// ([`StiffPairs`], "Stiff pairs").
     pub order: u8,
     /// Work space of a step, so that it allocates nothing.
     work: Work,
@@ -1838,7 +1976,8 @@ impl OutOfPlane {
                 }
                 _ => (*s, h),
             };
-            let (mut step, inverse) = self.discretize(key_h, &key_s, upgrade, self.order > 0)?;
+            let (mut step, inverse) =
+                self.discretize(key_h, &key_s, upgrade, self.order > 0, self.stiff())?;
             step.repeats = repeats;
             step.held = (step.schedule != *s).then_some((*s, 1));
             let x = self.x();
@@ -1864,7 +2003,10 @@ impl OutOfPlane {
         // cached schedule, but the steady forces q_d alpha f_alpha are
         // still the current schedule's.
         let moved = st.schedule != *s;
-        let correction = st.correction.as_deref().filter(|_| moved);
+        // (Not at order 0, whatever the step was discretized with: a
+        // deployment's step about the end has its correction at every
+        // order, a restored one only at order > 0.)
+        let correction = st.correction.as_deref().filter(|_| moved && self.order > 0);
         let current = moved && f.incidence != 0.0 && s.speed > 0.0;
         if correction.is_some() || current {
             w.prepare(&self.model, s)?;
@@ -1891,6 +2033,16 @@ impl OutOfPlane {
                 let e = &self.model.database.e;
                 match (correction, &w.accel) {
                     (Some(c), Some(at)) => {
+                        // The stiff pairs' free motion out of the state
+                        // ([`StiffPairs`]), exponentiated below.
+                        let stiff = c
+                            .stiff
+                            .as_deref()
+                            .map(|sp| stiff_split(sp, c, at, state, &w.g, h));
+                        let state = match &stiff {
+                            Some((xr, _)) => xr,
+                            None => state,
+                        };
                         // a = Phi x + Gamma g + J0 (dA x + dB g)
                         //   = Phi (x + u) + Gamma g - u, u = A0^-1 N(x).
                         perturbation(&c.accel, at, state, Some(&w.g), &mut w.dx, &mut w.qa);
@@ -1910,6 +2062,9 @@ impl OutOfPlane {
                         );
                         if more {
                             hn.add_dense(transition, &mut w.next);
+                        }
+                        if let Some((_, free)) = &stiff {
+                            add(w.next.as_mut_slice(), 1.0, free.as_slice());
                         }
                     }
                     _ => {
@@ -2219,7 +2374,7 @@ impl OutOfPlane {
             // (The state is x already unless the cached step is modal.)
             let x = self.is_modal().then(|| self.x());
             // (With its correction whatever the order.)
-            let (step, _) = self.discretize(h, se, false, true)?;
+            let (step, _) = self.discretize(h, se, false, true, false)?;
             if let Some(x) = x {
                 self.state = x;
             }
@@ -2326,6 +2481,7 @@ impl OutOfPlane {
         s: &Schedule,
         modal: bool,
         corrected: bool,
+        stiff: bool,
     ) -> Result<(Step, Option<DMatrix<f64>>), String> {
         let (ss, _) = self.model.state_space(s)?;
         let f_alpha = self
@@ -2354,7 +2510,7 @@ impl OutOfPlane {
             // The correction forms its sums in x, and takes them into the
             // modal coordinates by V^-1.
             let correction = if corrected {
-                self.correction(s, &ss)?.map(|mut c| {
+                self.correction(s, &ss, h, false)?.map(|mut c| {
                     c.inverse = Some(modes.inverse.clone());
                     c
                 })
@@ -2379,7 +2535,7 @@ impl OutOfPlane {
             return Ok((step, Some(modes.inverse)));
         }
         let correction = if corrected {
-            self.correction(s, &ss)?
+            self.correction(s, &ss, h, stiff)?
         } else {
             None
         };
@@ -2400,7 +2556,13 @@ impl OutOfPlane {
     /// The [`Correction`] of the step at `s` (A = `ss.a`): A's blocks for
     /// its solves and the rows of q'' there. None where A is singular
     /// (V = 0: the lag rates vanish).
-    fn correction(&self, s: &Schedule, ss: &StateSpace) -> Result<Option<Box<Correction>>, String> {
+    fn correction(
+        &self,
+        s: &Schedule,
+        ss: &StateSpace,
+        h: f64,
+        stiff: bool,
+    ) -> Result<Option<Box<Correction>>, String> {
         if s.speed <= 0.0 {
             return Ok(None);
         }
@@ -2408,9 +2570,14 @@ impl OutOfPlane {
             return Ok(None);
         };
         let st = self.model.structure_at(s.theta1, s.phi)?;
+        let stiff = stiff
+            .then(|| StiffPairs::new(&ss.a, h))
+            .flatten()
+            .map(Box::new);
         Ok(Some(Box::new(Correction {
             accel: self.model.accel(s, &st)?,
             solve,
+            stiff,
             inverse: None,
         })))
     }
@@ -2512,7 +2679,7 @@ impl OutOfPlane {
                 held,
             }) => {
                 let mut st = self
-                    .discretize(h, &s, repeats >= MODAL_AFTER, self.order > 0)?
+                    .discretize(h, &s, repeats >= MODAL_AFTER, self.order > 0, self.stiff())?
                     .0;
                 st.repeats = repeats.min(MODAL_AFTER);
                 st.held = held.map(|(at, k)| (at, k.min(HELD_AFTER)));
@@ -2529,6 +2696,15 @@ impl OutOfPlane {
         };
         self.generation.1 += 1;
         Ok(())
+    }
+
+    /// Whether a discretization takes the stiff pairs ([`StiffPairs`]):
+    /// at order [`STIFF`] with a schedule tolerance (at 0 no step is
+    /// corrected). A change of either drops the cached step in the FMU,
+    /// so that a restored state, discretized at the current ones, finds
+    /// the same step.
+    pub fn stiff(&self) -> bool {
+        self.order >= STIFF && self.tolerance > 0.0
     }
 
     /// Forget the cached discretization (after the state is restored, say);
@@ -3048,5 +3224,27 @@ mod tests {
         let expected = (j(0) * full(&v[0]) + j(2) * full(&v[2])) * -2.0;
         let err = (&got - &expected).amax() / expected.amax();
         assert!(err < 1e-12, "the second sum: {err:.1e}");
+    }
+
+    /// exp2 (the closed form) against the Taylor exponential of the 2 x 2
+    /// matrix (`statespace::exponential`): a complex pair (a stiff mode's
+    /// block, 15 rad per step), a real pair, a double root.
+    #[test]
+    fn the_closed_form_2x2_exponential_matches_the_taylor_one() {
+        for m in [
+            [-0.3e3, 15.5e3, -15.4e3, -0.35e3],
+            [-2.0e3, 0.4e3, 0.3e3, -1.0e3],
+            [-1.0e3, 1.0e3, 0.0, -1.0e3],
+        ] {
+            let h = 1e-3;
+            let got = exp2(m, h);
+            let x = DMatrix::from_row_slice(2, 2, &m) * h;
+            let e = exponential(&x);
+            let want = [e[(0, 0)], e[(0, 1)], e[(1, 0)], e[(1, 1)]];
+            let scale = want.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+            for (g, w) in got.iter().zip(&want) {
+                assert!((g - w).abs() < 1e-12 * scale, "{m:?}: {got:?} {want:?}");
+            }
+        }
     }
 }
