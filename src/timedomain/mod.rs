@@ -11,3 +11,4 @@ pub mod outofplane;
 pub mod rational;
 pub mod rfa;
 pub mod statespace;
+pub mod stiff;

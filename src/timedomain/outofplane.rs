@@ -860,60 +860,130 @@ struct Correction {
     inverse: Option<DMatrix<f64>>,
 }
 
-/// The stiff oscillatory pairs of A0 (|lambda| h above [`STIFF_TURN`]),
-/// from its real modal form: V_k (states x 2, columns of V), W_k (2 x
-/// states, rows of V^-1) and L_k = W_k A0 V_k. Over a step served at
-/// another schedule their free motion turns by up to 15 rad, which no
-/// polynomial in s follows, and the schedule's move shifts their
-/// eigenvalues by amounts whose second order matters (docs/timedomain.md,
-/// "What the cubic's error is made of"). So the step takes it out of the
-/// state, x_p the current fixed point (q = Kbar^-1 g, q' = 0, x_L = 0)
-/// and zeta_k = W_k (x - x_p): the corrected step of x - sum_k V_k zeta_k,
-/// plus sum_k V_k exp((L_k + W_k dA V_k) h) zeta_k (their coupling into
-/// the other modes, of first order, is left out).
+/// The stiff oscillatory pairs of A0 (|lambda| h above [`STIFF_TURN`],
+/// [`super::stiff::stiff_pairs`]): V_k (states x 2, (Re y, -Im y) of the
+/// right eigenvector y), W_k (2 x states, 2 (Re, Im) of the left one
+/// scaled to z^T y = 1: W_k V_k = I, W_k V_j = 0) and L_k = W_k A0 V_k =
+/// [[Re l, -Im l], [Im l, Re l]]. Over a step served at another schedule
+/// their free motion turns by up to 15 rad, which no polynomial in s
+/// follows, and the schedule's move shifts their eigenvalues by amounts
+/// whose second order matters (docs/timedomain.md, "What the cubic's
+/// error is made of"). So the step takes it out of the state, x_p the
+/// current fixed point (q = Kbar^-1 g, q' = 0, x_L = 0) and zeta_k = W_k
+/// (x - x_p): the corrected step of x - sum_k V_k zeta_k, plus the pairs'
+/// free motion `Phi V zeta + sum_k V_k (exp((L_k + W_k dA V_k) h) -
+/// exp(L_k h)) zeta_k` (exact at dA = 0 whatever the rounding of V; their
+/// coupling into the other modes, of first order, is left out).
 #[derive(Clone, Debug)]
 struct StiffPairs {
     v: DMatrix<f64>,
     w: DMatrix<f64>,
     l: Vec<[f64; 4]>,
+    /// exp(L_k h) (row-major).
+    e0: Vec<[f64; 4]>,
+    /// Phi V (states x 2 p).
+    phi_v: DMatrix<f64>,
+    /// A0's rows of q'' times V (n x 2 p), as [`perturbation`] forms them
+    /// (Mbar0^-1 times the cached schedule's rows).
+    a0v: DMatrix<f64>,
+    /// Per pair, W_k's columns of q' (2 x n, row-major: [2 n]).
+    w_v: Vec<Vec<f64>>,
+    /// Per pair, `W_k[i, L_q] V_k[L_q, j]` (the lag rows' share of W_k dA
+    /// V_k per unit change of the lag rate q; [4][N_L], (i, j) row-major).
+    w_lag: Vec<[Vec<f64>; 4]>,
 }
 
 impl StiffPairs {
-    /// The stiff pairs of `a` at the step `h`; None without any (or where
-    /// the real modal form fails).
-    fn new(a: &DMatrix<f64>, h: f64) -> Option<Self> {
-        let m = real_modes(a, 1e12)?;
-        let mut cols = Vec::new();
-        let mut l = Vec::new();
-        for (&(o, size), b) in m.blocks.iter().zip(&m.matrices) {
-            if size != 2 {
-                continue;
-            }
-            let disc = 0.25 * (b[0] - b[3]).powi(2) + b[1] * b[2];
-            let det = b[0] * b[3] - b[1] * b[2];
-            if disc >= 0.0 || det.sqrt() * h <= STIFF_TURN {
-                continue;
-            }
-            cols.push(o);
-            l.push([b[0], b[1], b[2], b[3]]);
-        }
-        if cols.is_empty() {
+    /// The stiff pairs of `ss` (the structure `st`, the cached schedule's
+    /// `accel`) at the step `h` (`phi` = exp(A h)); None without any.
+    fn new(
+        ss: &StateSpace,
+        st: &Structure,
+        accel: &Accel,
+        h: f64,
+        phi: &DMatrix<f64>,
+    ) -> Option<Self> {
+        let pairs = super::stiff::stiff_pairs(ss, st, h, STIFF_TURN);
+        if pairs.is_empty() {
             return None;
         }
-        let ns = a.nrows();
-        let mut v = DMatrix::zeros(ns, 2 * cols.len());
-        let mut w = DMatrix::zeros(2 * cols.len(), ns);
-        for (k, &o) in cols.iter().enumerate() {
-            v.columns_mut(2 * k, 2).copy_from(&m.basis.columns(o, 2));
-            w.rows_mut(2 * k, 2).copy_from(&m.inverse.rows(o, 2));
+        let ns = ss.len();
+        let p = pairs.len();
+        let mut v = DMatrix::zeros(ns, 2 * p);
+        let mut w = DMatrix::zeros(2 * p, ns);
+        let mut l = Vec::with_capacity(p);
+        for (k, pair) in pairs.iter().enumerate() {
+            for i in 0..ns {
+                v[(i, 2 * k)] = pair.right[i].re;
+                v[(i, 2 * k + 1)] = -pair.right[i].im;
+                w[(2 * k, i)] = 2.0 * pair.left[i].re;
+                w[(2 * k + 1, i)] = 2.0 * pair.left[i].im;
+            }
+            let (re, im) = (pair.lambda.re, pair.lambda.im);
+            l.push([re, -im, im, re]);
         }
-        Some(StiffPairs { v, w, l })
+        let e0 = l.iter().map(|&m| exp2(m, h)).collect();
+        let phi_v = phi * &v;
+        let a0v = &accel.minv * accel.rows_t.tr_mul(&v);
+        let n = ss.n;
+        let w_v = (0..p)
+            .map(|k| {
+                let mut r = Vec::with_capacity(2 * n);
+                for i in 0..2 {
+                    r.extend((0..n).map(|c| w[(2 * k + i, n + c)]));
+                }
+                r
+            })
+            .collect();
+        let w_lag = (0..p)
+            .map(|k| {
+                std::array::from_fn(|ij| {
+                    let (i, j) = (ij / 2, ij % 2);
+                    (2 * n..ns)
+                        .map(|c| w[(2 * k + i, c)] * v[(c, 2 * k + j)])
+                        .collect()
+                })
+            })
+            .collect();
+        Some(StiffPairs {
+            v,
+            w,
+            l,
+            e0,
+            phi_v,
+            a0v,
+            w_v,
+            w_lag,
+        })
     }
 }
 
+/// Work space of [`stiff_split`] (resized to the pairs).
+#[derive(Clone, Debug, Default)]
+struct StiffWork {
+    /// Kbar (n x n) and q = Kbar^-1 g (n), with the LU's work space.
+    kbar: DMatrix<f64>,
+    q: Vec<f64>,
+    lu_work: Vec<f64>,
+    /// zeta (2 p) and (exp(L~ h) - exp(L h)) zeta (2 p).
+    zeta: DVector<f64>,
+    turn: DVector<f64>,
+    /// The current rows times V (n x 2 p), then Mbar^-1 times them.
+    rows_v: DMatrix<f64>,
+    dav: DMatrix<f64>,
+    /// The lag rates' change (N_L).
+    dlag: Vec<f64>,
+    /// x - V zeta and the pairs' free motion (states).
+    xr: DVector<f64>,
+    free: DVector<f64>,
+}
+
 /// The split of [`StiffPairs`] for the step from `x` (forces `g`, the
-/// current schedule's `at`): (x - sum_k V_k zeta_k, sum_k V_k exp((L_k +
-/// W_k dA V_k) h) zeta_k).
+/// current schedule's `at`, the cached one's `c.accel`), into `w.xr` (x -
+/// V zeta) and `w.free` (the pairs' free motion at the end of the step).
+/// Per step: Kbar's LU, and one product of the current rows by V for all
+/// the W_k dA V_k (dA V = Mbar^-1 R^T V - A0's, on the rows of q''; the
+/// lag rates' change on the lag rows).
 fn stiff_split(
     sp: &StiffPairs,
     c: &Correction,
@@ -921,43 +991,75 @@ fn stiff_split(
     x: &DVector<f64>,
     g: &DVector<f64>,
     h: f64,
-) -> (DVector<f64>, DVector<f64>) {
+    w: &mut StiffWork,
+) {
     let n = at.rows_t.ncols();
     let ns = x.len();
+    let p2 = sp.v.ncols();
+    if w.xr.len() != ns || w.zeta.len() != p2 || w.kbar.nrows() != n {
+        *w = StiffWork {
+            kbar: DMatrix::zeros(n, n),
+            q: vec![0.0; n],
+            lu_work: vec![0.0; n],
+            zeta: DVector::zeros(p2),
+            turn: DVector::zeros(p2),
+            rows_v: DMatrix::zeros(n, p2),
+            dav: DMatrix::zeros(n, p2),
+            dlag: vec![0.0; at.lag.len()],
+            xr: DVector::zeros(ns),
+            free: DVector::zeros(ns),
+        };
+    }
     // x_p: q = Kbar^-1 g (rows_t's first n rows are -Kbar^T).
-    let kbar = -at.rows_t.rows(0, n).transpose();
-    let mut free = x.clone();
-    if let Some(lu) = SmallLu::new(&kbar) {
-        let mut q = g.as_slice().to_vec();
-        let mut work = vec![0.0; n];
-        lu.solve_in_place(&mut q, &mut work);
-        for (f, q) in free.as_mut_slice()[..n].iter_mut().zip(&q) {
+    for i in 0..n {
+        for j in 0..n {
+            w.kbar[(i, j)] = -at.rows_t[(j, i)];
+        }
+    }
+    w.xr.copy_from(x);
+    if let Some(lu) = SmallLu::new(&w.kbar) {
+        w.q.copy_from_slice(g.as_slice());
+        lu.solve_in_place(&mut w.q, &mut w.lu_work);
+        for (f, q) in w.xr.as_mut_slice()[..n].iter_mut().zip(&w.q) {
             *f -= q;
         }
     }
-    let zeta = &sp.w * &free;
-    let mut out = DVector::zeros(ns);
-    let mut dx = DVector::zeros(ns - n);
-    let mut qa = DVector::zeros(n);
-    let mut col = DVector::zeros(ns);
-    for (k, l) in sp.l.iter().enumerate() {
-        let mut dl = [0.0; 4];
-        for j in 0..2 {
-            col.copy_from(&sp.v.column(2 * k + j));
-            perturbation(&c.accel, at, &col, None, &mut dx, &mut qa);
-            for i in 0..2 {
-                dl[2 * i + j] = sp.w.row(2 * k + i).columns(n, ns - n).dot(&dx.transpose());
-            }
-        }
-        let m = [l[0] + dl[0], l[1] + dl[1], l[2] + dl[2], l[3] + dl[3]];
-        let e = exp2(m, h);
-        let (z0, z1) = (zeta[2 * k], zeta[2 * k + 1]);
-        let y = [e[0] * z0 + e[1] * z1, e[2] * z0 + e[3] * z1];
-        out.axpy(y[0], &sp.v.column(2 * k), 1.0);
-        out.axpy(y[1], &sp.v.column(2 * k + 1), 1.0);
+    w.zeta.gemv(1.0, &sp.w, &w.xr, 0.0);
+    // dA V on the rows of q'': Mbar^-1 R^T V - A0's (R^T V by columns,
+    // [`gemv_rows`]).
+    for j in 0..p2 {
+        gemv_rows(
+            w.rows_v.column_mut(j).as_mut_slice(),
+            1.0,
+            &at.rows_t,
+            sp.v.column(j).as_slice(),
+            false,
+        );
     }
-    let xr = x - &sp.v * &zeta;
-    (xr, out)
+    at.minv.mul_to(&w.rows_v, &mut w.dav);
+    w.dav -= &sp.a0v;
+    for ((d, l), l0) in w.dlag.iter_mut().zip(at.lag.iter()).zip(c.accel.lag.iter()) {
+        *d = l - l0;
+    }
+    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(a, b)| a * b).sum::<f64>();
+    for (k, (l, e0)) in sp.l.iter().zip(&sp.e0).enumerate() {
+        let mut m = *l;
+        for (ij, m) in m.iter_mut().enumerate() {
+            let (i, j) = (ij / 2, ij % 2);
+            *m += dot(
+                &sp.w_v[k][i * n..(i + 1) * n],
+                w.dav.column(2 * k + j).as_slice(),
+            ) + dot(&sp.w_lag[k][ij], &w.dlag);
+        }
+        let e = exp2(m, h);
+        let (z0, z1) = (w.zeta[2 * k], w.zeta[2 * k + 1]);
+        w.turn[2 * k] = (e[0] - e0[0]) * z0 + (e[1] - e0[1]) * z1;
+        w.turn[2 * k + 1] = (e[2] - e0[2]) * z0 + (e[3] - e0[3]) * z1;
+    }
+    w.free.gemv(1.0, &sp.phi_v, &w.zeta, 0.0);
+    w.free.gemv(1.0, &sp.v, &w.turn, 1.0);
+    w.xr.copy_from(x);
+    w.xr.gemv(-1.0, &sp.v, &w.zeta, 1.0);
 }
 
 /// exp(M h) of the 2 x 2 `m` (row-major): e^(t h) (cosh(s h) I +
@@ -1668,6 +1770,8 @@ struct Work {
     /// for next): functions of their keys.
     mid_structure: Option<((u64, u64), Structure)>,
     mid_accel: Option<Accel>,
+    /// [`stiff_split`]'s.
+    stiff: StiffWork,
 }
 
 impl Work {
@@ -1729,6 +1833,7 @@ impl Work {
             dm: DVector::zeros(ns - n),
             mid_structure: None,
             mid_accel: None,
+            stiff: StiffWork::default(),
         }
     }
 
@@ -2035,12 +2140,12 @@ impl OutOfPlane {
                     (Some(c), Some(at)) => {
                         // The stiff pairs' free motion out of the state
                         // ([`StiffPairs`]), exponentiated below.
-                        let stiff = c
-                            .stiff
-                            .as_deref()
-                            .map(|sp| stiff_split(sp, c, at, state, &w.g, h));
-                        let state = match &stiff {
-                            Some((xr, _)) => xr,
+                        let stiff = c.stiff.as_deref();
+                        if let Some(sp) = stiff {
+                            stiff_split(sp, c, at, state, &w.g, h, &mut w.stiff);
+                        }
+                        let state = match stiff {
+                            Some(_) => &w.stiff.xr,
                             None => state,
                         };
                         // a = Phi x + Gamma g + J0 (dA x + dB g)
@@ -2063,8 +2168,8 @@ impl OutOfPlane {
                         if more {
                             hn.add_dense(transition, &mut w.next);
                         }
-                        if let Some((_, free)) = &stiff {
-                            add(w.next.as_mut_slice(), 1.0, free.as_slice());
+                        if stiff.is_some() {
+                            add(w.next.as_mut_slice(), 1.0, w.stiff.free.as_slice());
                         }
                     }
                     _ => {
@@ -2510,7 +2615,7 @@ impl OutOfPlane {
             // The correction forms its sums in x, and takes them into the
             // modal coordinates by V^-1.
             let correction = if corrected {
-                self.correction(s, &ss, h, false)?.map(|mut c| {
+                self.correction(s, &ss, h, None)?.map(|mut c| {
                     c.inverse = Some(modes.inverse.clone());
                     c
                 })
@@ -2535,7 +2640,7 @@ impl OutOfPlane {
             return Ok((step, Some(modes.inverse)));
         }
         let correction = if corrected {
-            self.correction(s, &ss, h, stiff)?
+            self.correction(s, &ss, h, stiff.then_some(&transition))?
         } else {
             None
         };
@@ -2554,14 +2659,15 @@ impl OutOfPlane {
     }
 
     /// The [`Correction`] of the step at `s` (A = `ss.a`): A's blocks for
-    /// its solves and the rows of q'' there. None where A is singular
-    /// (V = 0: the lag rates vanish).
+    /// its solves and the rows of q'' there; with the transition Phi =
+    /// exp(A h) given, its [`StiffPairs`] (order [`STIFF`]). None where A
+    /// is singular (V = 0: the lag rates vanish).
     fn correction(
         &self,
         s: &Schedule,
         ss: &StateSpace,
         h: f64,
-        stiff: bool,
+        stiff: Option<&DMatrix<f64>>,
     ) -> Result<Option<Box<Correction>>, String> {
         if s.speed <= 0.0 {
             return Ok(None);
@@ -2570,12 +2676,12 @@ impl OutOfPlane {
             return Ok(None);
         };
         let st = self.model.structure_at(s.theta1, s.phi)?;
+        let accel = self.model.accel(s, &st)?;
         let stiff = stiff
-            .then(|| StiffPairs::new(&ss.a, h))
-            .flatten()
+            .and_then(|phi| StiffPairs::new(ss, &st, &accel, h, phi))
             .map(Box::new);
         Ok(Some(Box::new(Correction {
-            accel: self.model.accel(s, &st)?,
+            accel,
             solve,
             stiff,
             inverse: None,
