@@ -1108,7 +1108,7 @@ fn the_stiff_pairs_exponentiated_follow_the_exact_exponential_closer_than_the_cu
 }
 
 /// `aeroelastic.correction_order` through the FMU (the coarse model, the
-/// default tolerance): 4 by default; 5 is kept in the state (a restored
+/// default tolerance): 5 by default; 4 is kept in the state (a restored
 /// instance reports it and continues bit for bit, V and rho changing at
 /// every step), and a change drops the cached step (the next one is
 /// discretized at the new order, as a restored state would be).
@@ -1116,7 +1116,7 @@ fn the_stiff_pairs_exponentiated_follow_the_exact_exponential_closer_than_the_cu
 fn the_correction_order_is_kept_in_the_state_and_a_change_rediscretizes() {
     let p = Params::default();
     let mut m = deployed(&p);
-    assert_eq!(m.get_integer(vr::CORRECTION_ORDER), 4);
+    assert_eq!(m.get_integer(vr::CORRECTION_ORDER), 5);
     let h = 1e-3;
     let inputs = |m: &mut FoldingWing, i: usize| {
         let t = i as f64 * h;
@@ -1131,14 +1131,14 @@ fn the_correction_order_is_kept_in_the_state_and_a_change_rediscretizes() {
         t += h;
     }
     let n0 = m.out_of_plane().unwrap().recomputed;
-    m.set_integer(vr::CORRECTION_ORDER, 5);
+    m.set_integer(vr::CORRECTION_ORDER, 4);
     inputs(&mut m, 20);
     m.do_step(t, h, &mut VecLogger::default()).unwrap();
     t += h;
     assert_eq!(
         m.out_of_plane().unwrap().recomputed,
         n0 + 1,
-        "discretized at order 5"
+        "discretized at order 4"
     );
     for i in 21..40 {
         inputs(&mut m, i);
@@ -1148,7 +1148,7 @@ fn the_correction_order_is_kept_in_the_state_and_a_change_rediscretizes() {
     let saved = m.serialize();
     let mut b = deployed(&p);
     b.deserialize(&saved).unwrap();
-    assert_eq!(b.get_integer(vr::CORRECTION_ORDER), 5);
+    assert_eq!(b.get_integer(vr::CORRECTION_ORDER), 4);
     for i in 40..80 {
         inputs(&mut m, i);
         inputs(&mut b, i);

@@ -149,9 +149,12 @@ pub const DEPLOYMENT_STEP: i32 = 3;
 
 /// Start value of `aeroelastic.correction_order`, how a step served within
 /// the schedule tolerance is corrected to the current schedule
-/// (`OutOfPlane::order`, docs/timedomain.md "Stiff pairs"): 4, the state
-/// cubic over the step.
-pub const CORRECTION_ORDER: i32 = crate::timedomain::outofplane::CUBIC as i32;
+/// (`OutOfPlane::order`, docs/timedomain.md "Stiff pairs"): 5, the state
+/// cubic over the step with the stiff pairs' free motion exponentiated at
+/// the current schedule (through the FMU at 0.02 or 0.03 both faster and
+/// closer than order 4 at 0.02: README, "Stiff pairs"). The library's
+/// `OutOfPlane::new` keeps 4.
+pub const CORRECTION_ORDER: i32 = crate::timedomain::outofplane::STIFF as i32;
 
 /// Largest `aeroelastic.modes`: the structure's coordinates (31 with the
 /// default structural options).
@@ -397,7 +400,7 @@ static VARIABLES: [Variable; 89] = {
         integer_parameter("aeroelastic.deployment_step", vr::DEPLOYMENT_STEP, DEPLOYMENT_STEP, 0, 3,
             "the out-of-plane step while the wing opens (the configuration moving within the step): 3 (the default) exponential time differencing about the matrices of the step's end configuration, the moving matrices and forcing interpolated quadratically over the step (through its middle, the configuration there from the deployment); 1 the same interpolated linearly; both leave the stiff modes in equilibrium with the end's matrices, where the outputs are read; 0 the matrices frozen at the mean of the step's end configurations (as before: root loads some 20 times further off at 1 ms); 2 the fourth-order commutator-free Magnus step on the step's two Gauss points (two exponentials per step; fourth order where the modes are resolved, the stiff ones as with 0); steps without motion of the configuration are the same with all four (docs/timedomain.md)"),
         integer_parameter("aeroelastic.correction_order", vr::CORRECTION_ORDER, CORRECTION_ORDER, 0, 5,
-            "how a step served within aeroelastic.schedule_tolerance is corrected to the current schedule (exponential time differencing about the cached matrices): 4 (the default) the state cubic over the step (its value and rate at both ends, the rates from the current matrices); 5 the same with the stiff structural pairs (turning more than 4 rad per step) taken out of the cubic and their free motion exponentiated at the current schedule (their eigenvalues shifted by the schedule's move): on the shipped model at m = 10 with V and rho every step, alpha1 and root.force_z some 10 times closer to the exact exponential per step, every output within 1e-6 at tolerances up to 0.1, for the real modal form of A at each new discretization (2 ms at m = 10, 54 ms on the full model) and some 20 % more per corrected step; 2 and 3 the state linear over the step (ETD2RK); 1 exponential Euler; 0 none (the cached matrices frozen, the steady forces the current schedule's) (docs/timedomain.md)"),
+            "how a step served within aeroelastic.schedule_tolerance is corrected to the current schedule (exponential time differencing about the cached matrices): 5 (the default) the state cubic over the step (its value and rate at both ends, the rates from the current matrices), with the stiff structural pairs (turning more than 4 rad per step) taken out of the cubic and their free motion exponentiated at the current schedule (their eigenvalues shifted by the schedule's move; the pairs found at each new discretization by inverse iteration from the normal modes): on the shipped model with V and rho every step at the default tolerance, alpha1 some 4 times and root.force_z 2 times closer to the exact-schedule reference than with 4, for some 1.4 times the CPU time; at tolerance 0.02 every output within 4e-7; 4 the cubic alone; 2 and 3 the state linear over the step (ETD2RK); 1 exponential Euler; 0 none (the cached matrices frozen, the steady forces the current schedule's) (docs/timedomain.md)"),
         // ---- outputs -------------------------------------------------------
         output("theta1", vr::THETA1, 0.0, "rad", "inner wing angle about the root pin, from +x toward +y"),
         output("theta2", vr::THETA2, 0.0, "rad", "theta1 - phi (the paper's absolute outer angle, up to the sense of phi)"),

@@ -886,11 +886,12 @@ struct StiffPairs {
     /// A0's rows of q'' times V (n x 2 p), as [`perturbation`] forms them
     /// (Mbar0^-1 times the cached schedule's rows).
     a0v: DMatrix<f64>,
-    /// Per pair, W_k's columns of q' (2 x n, row-major: [2 n]).
-    w_v: Vec<Vec<f64>>,
-    /// Per pair, `W_k[i, L_q] V_k[L_q, j]` (the lag rows' share of W_k dA
-    /// V_k per unit change of the lag rate q; [4][N_L], (i, j) row-major).
-    w_lag: Vec<[Vec<f64>; 4]>,
+    /// W's columns of q' (2 p x n).
+    w_v: DMatrix<f64>,
+    /// Row 4 k + 2 i + j: `W_k[i, L_q] V_k[L_q, j]` over the lags q (4 p x
+    /// N_L): the lag rows' share of W_k dA V_k per unit change of the lag
+    /// rates.
+    w_lag: DMatrix<f64>,
 }
 
 impl StiffPairs {
@@ -926,25 +927,11 @@ impl StiffPairs {
         let phi_v = phi * &v;
         let a0v = &accel.minv * accel.rows_t.tr_mul(&v);
         let n = ss.n;
-        let w_v = (0..p)
-            .map(|k| {
-                let mut r = Vec::with_capacity(2 * n);
-                for i in 0..2 {
-                    r.extend((0..n).map(|c| w[(2 * k + i, n + c)]));
-                }
-                r
-            })
-            .collect();
-        let w_lag = (0..p)
-            .map(|k| {
-                std::array::from_fn(|ij| {
-                    let (i, j) = (ij / 2, ij % 2);
-                    (2 * n..ns)
-                        .map(|c| w[(2 * k + i, c)] * v[(c, 2 * k + j)])
-                        .collect()
-                })
-            })
-            .collect();
+        let w_v = w.columns(n, n).into_owned();
+        let w_lag = DMatrix::from_fn(4 * p, ns - 2 * n, |r, q| {
+            let (k, i, j) = (r / 4, (r % 4) / 2, r % 2);
+            w[(2 * k + i, 2 * n + q)] * v[(2 * n + q, 2 * k + j)]
+        });
         Some(StiffPairs {
             v,
             w,
@@ -971,8 +958,12 @@ struct StiffWork {
     /// The current rows times V (n x 2 p), then Mbar^-1 times them.
     rows_v: DMatrix<f64>,
     dav: DMatrix<f64>,
-    /// The lag rates' change (N_L).
+    /// The lag rates' change (N_L), and `w_lag` times it (4 p).
     dlag: Vec<f64>,
+    lag_share: Vec<f64>,
+    /// W_v dA V on the rows of q'' (2 p x 2 p; its 2 x 2 diagonal blocks
+    /// are used).
+    wdav: DMatrix<f64>,
     /// x - V zeta and the pairs' free motion (states).
     xr: DVector<f64>,
     free: DVector<f64>,
@@ -1006,6 +997,8 @@ fn stiff_split(
             rows_v: DMatrix::zeros(n, p2),
             dav: DMatrix::zeros(n, p2),
             dlag: vec![0.0; at.lag.len()],
+            lag_share: vec![0.0; 2 * p2],
+            wdav: DMatrix::zeros(p2, p2),
             xr: DVector::zeros(ns),
             free: DVector::zeros(ns),
         };
@@ -1024,7 +1017,7 @@ fn stiff_split(
             *f -= q;
         }
     }
-    w.zeta.gemv(1.0, &sp.w, &w.xr, 0.0);
+    gemv(w.zeta.as_mut_slice(), 1.0, &sp.w, w.xr.as_slice(), false);
     // dA V on the rows of q'': Mbar^-1 R^T V - A0's (R^T V by columns,
     // [`gemv_rows`]).
     for j in 0..p2 {
@@ -1036,30 +1029,51 @@ fn stiff_split(
             false,
         );
     }
-    at.minv.mul_to(&w.rows_v, &mut w.dav);
+    for j in 0..p2 {
+        gemv(
+            w.dav.column_mut(j).as_mut_slice(),
+            1.0,
+            &at.minv,
+            w.rows_v.column(j).as_slice(),
+            false,
+        );
+    }
     w.dav -= &sp.a0v;
     for ((d, l), l0) in w.dlag.iter_mut().zip(at.lag.iter()).zip(c.accel.lag.iter()) {
         *d = l - l0;
     }
-    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(a, b)| a * b).sum::<f64>();
+    // (As products: the dot products one by one ran latency-bound.)
+    gemv(&mut w.lag_share, 1.0, &sp.w_lag, &w.dlag, false);
+    for j in 0..p2 {
+        gemv(
+            w.wdav.column_mut(j).as_mut_slice(),
+            1.0,
+            &sp.w_v,
+            w.dav.column(j).as_slice(),
+            false,
+        );
+    }
     for (k, (l, e0)) in sp.l.iter().zip(&sp.e0).enumerate() {
         let mut m = *l;
         for (ij, m) in m.iter_mut().enumerate() {
             let (i, j) = (ij / 2, ij % 2);
-            *m += dot(
-                &sp.w_v[k][i * n..(i + 1) * n],
-                w.dav.column(2 * k + j).as_slice(),
-            ) + dot(&sp.w_lag[k][ij], &w.dlag);
+            *m += w.wdav[(2 * k + i, 2 * k + j)] + w.lag_share[4 * k + ij];
         }
         let e = exp2(m, h);
         let (z0, z1) = (w.zeta[2 * k], w.zeta[2 * k + 1]);
         w.turn[2 * k] = (e[0] - e0[0]) * z0 + (e[1] - e0[1]) * z1;
         w.turn[2 * k + 1] = (e[2] - e0[2]) * z0 + (e[3] - e0[3]) * z1;
     }
-    w.free.gemv(1.0, &sp.phi_v, &w.zeta, 0.0);
-    w.free.gemv(1.0, &sp.v, &w.turn, 1.0);
+    gemv(
+        w.free.as_mut_slice(),
+        1.0,
+        &sp.phi_v,
+        w.zeta.as_slice(),
+        false,
+    );
+    gemv(w.free.as_mut_slice(), 1.0, &sp.v, w.turn.as_slice(), true);
     w.xr.copy_from(x);
-    w.xr.gemv(-1.0, &sp.v, &w.zeta, 1.0);
+    gemv(w.xr.as_mut_slice(), -1.0, &sp.v, w.zeta.as_slice(), true);
 }
 
 /// exp(M h) of the 2 x 2 `m` (row-major): e^(t h) (cosh(s h) I +
