@@ -1020,39 +1020,19 @@ fn stiff_split(
     gemv(w.zeta.as_mut_slice(), 1.0, &sp.w, w.xr.as_slice(), false);
     // dA V on the rows of q'': Mbar^-1 R^T V - A0's (R^T V by columns,
     // [`gemv_rows`]).
-    for j in 0..p2 {
-        gemv_rows(
-            w.rows_v.column_mut(j).as_mut_slice(),
-            1.0,
-            &at.rows_t,
-            sp.v.column(j).as_slice(),
-            false,
-        );
-    }
-    for j in 0..p2 {
-        gemv(
-            w.dav.column_mut(j).as_mut_slice(),
-            1.0,
-            &at.minv,
-            w.rows_v.column(j).as_slice(),
-            false,
-        );
-    }
+    by_columns(&mut w.rows_v, &sp.v, |o, x| {
+        gemv_rows(o, 1.0, &at.rows_t, x, false)
+    });
+    by_columns(&mut w.dav, &w.rows_v, |o, x| {
+        gemv(o, 1.0, &at.minv, x, false)
+    });
     w.dav -= &sp.a0v;
     for ((d, l), l0) in w.dlag.iter_mut().zip(at.lag.iter()).zip(c.accel.lag.iter()) {
         *d = l - l0;
     }
     // (As products: the dot products one by one ran latency-bound.)
     gemv(&mut w.lag_share, 1.0, &sp.w_lag, &w.dlag, false);
-    for j in 0..p2 {
-        gemv(
-            w.wdav.column_mut(j).as_mut_slice(),
-            1.0,
-            &sp.w_v,
-            w.dav.column(j).as_slice(),
-            false,
-        );
-    }
+    by_columns(&mut w.wdav, &w.dav, |o, x| gemv(o, 1.0, &sp.w_v, x, false));
     for (k, (l, e0)) in sp.l.iter().zip(&sp.e0).enumerate() {
         let mut m = *l;
         for (ij, m) in m.iter_mut().enumerate() {
@@ -1074,6 +1054,14 @@ fn stiff_split(
     gemv(w.free.as_mut_slice(), 1.0, &sp.v, w.turn.as_slice(), true);
     w.xr.copy_from(x);
     gemv(w.xr.as_mut_slice(), -1.0, &sp.v, w.zeta.as_slice(), true);
+}
+
+/// `out`'s column j = `product` of `b`'s column j (small products by our
+/// [`gemv`] kernels: matrixmultiply's packing costs more at these sizes).
+fn by_columns(out: &mut DMatrix<f64>, b: &DMatrix<f64>, product: impl Fn(&mut [f64], &[f64])) {
+    for j in 0..b.ncols() {
+        product(out.column_mut(j).as_mut_slice(), b.column(j).as_slice());
+    }
 }
 
 /// exp(M h) of the 2 x 2 `m` (row-major): e^(t h) (cosh(s h) I +

@@ -59,9 +59,10 @@ struct Blocks<'a> {
 }
 
 type Lu = nalgebra::LU<C, nalgebra::Dyn, nalgebra::Dyn>;
+type View<'a> = nalgebra::DMatrixView<'a, f64>;
 
 /// `m x` (or `m^T x`) for a real m and a complex x, as two real products.
-fn mv(m: nalgebra::DMatrixView<f64>, x: &[C], transpose: bool) -> Vec<C> {
+fn mv(m: View, x: &[C], transpose: bool) -> Vec<C> {
     let re = nalgebra::DVector::from_iterator(x.len(), x.iter().map(|v| v.re));
     let im = nalgebra::DVector::from_iterator(x.len(), x.iter().map(|v| v.im));
     let (yr, yi) = if transpose {
@@ -128,9 +129,14 @@ impl<'a> Blocks<'a> {
         self.a[(o, o)]
     }
 
-    /// The block of A at (row, col), (rows, cols).
-    fn block(&self, at: (usize, usize), size: (usize, usize)) -> nalgebra::DMatrixView<'a, f64> {
-        self.a.view(at, size)
+    /// A's blocks E (N_L x n), A_qv (n x n) and A_qL (n x N_L).
+    fn coupling(&self) -> (View<'a>, View<'a>, View<'a>) {
+        let (n, nl, a) = (self.n, self.nl, self.a);
+        (
+            a.view((2 * n, n), (nl, n)),
+            a.view((n, n), (n, n)),
+            a.view((n, 2 * n), (n, nl)),
+        )
     }
 
     /// `y = A x`.
@@ -165,11 +171,7 @@ impl<'a> Blocks<'a> {
     /// `(A - sigma I)^-1 r`, by S(sigma)'s LU.
     fn solve(&self, lu: &Lu, sigma: C, r: &[C]) -> Option<Vec<C>> {
         let (n, nl) = (self.n, self.nl);
-        let (e, a_v, a_l) = (
-            self.block((2 * n, n), (nl, n)),
-            self.block((n, n), (n, n)),
-            self.block((n, 2 * n), (n, nl)),
-        );
+        let (e, a_v, a_l) = self.coupling();
         let (rq, rv, rl) = (&r[..n], &r[n..2 * n], &r[2 * n..]);
         let er = mv(e, rq, false);
         let t: Vec<C> = (0..nl)
@@ -189,11 +191,7 @@ impl<'a> Blocks<'a> {
     /// `(A - sigma I)^-T w`, by S(sigma)^T's LU.
     fn solve_t(&self, lu_t: &Lu, sigma: C, w: &[C]) -> Option<Vec<C>> {
         let (n, nl) = (self.n, self.nl);
-        let (e, a_v, a_l) = (
-            self.block((2 * n, n), (nl, n)),
-            self.block((n, n), (n, n)),
-            self.block((n, 2 * n), (n, nl)),
-        );
+        let (e, a_v, a_l) = self.coupling();
         let (wq, wv, wl) = (&w[..n], &w[n..2 * n], &w[2 * n..]);
         let u: Vec<C> = (0..nl).map(|l| wl[l] / (self.lambda(l) - sigma)).collect();
         let eu = mv(e, &u, true);
