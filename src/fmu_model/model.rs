@@ -375,8 +375,7 @@ impl FoldingWing {
         }
         self.early_tried = true;
         if let Ok(Some(mut oop)) = self.build_out_of_plane(&mut NullLogger) {
-            oop.tolerance = self.schedule_tolerance;
-            oop.order = self.correction_order;
+            self.tune(&mut oop);
             self.out_of_plane = Some(oop);
             self.early = true;
             self.cached = None;
@@ -441,6 +440,15 @@ impl FoldingWing {
     }
 
     /// Load or take the out-of-plane model, as `aeroelastic.enabled` asks.
+    /// The instance's settings of the out-of-plane step
+    /// (`aeroelastic.schedule_tolerance`, `aeroelastic.correction_order`),
+    /// in one place for the three places an out-of-plane model is made
+    /// (early, at the end of initialization, on a restore).
+    fn tune(&self, oop: &mut OutOfPlane) {
+        oop.tolerance = self.schedule_tolerance;
+        oop.order = self.correction_order;
+    }
+
     fn build_out_of_plane(
         &self,
         logger: &mut dyn Logger,
@@ -935,11 +943,11 @@ impl Fmi2Model for FoldingWing {
         self.deployment = Deployment::new(self.params.clone(), self.start_time);
         // An impulse set during initialization is applied at the first step.
         self.applied_impulse = 0.0;
-        self.out_of_plane = self.build_out_of_plane(logger)?;
-        if let Some(oop) = &mut self.out_of_plane {
-            oop.tolerance = self.schedule_tolerance;
-            oop.order = self.correction_order;
+        let mut oop = self.build_out_of_plane(logger)?;
+        if let Some(oop) = &mut oop {
+            self.tune(oop);
         }
+        self.out_of_plane = oop;
         self.transonic = false;
         self.cached = None;
         (self.early, self.early_tried) = (false, true);
@@ -1272,8 +1280,7 @@ impl Fmi2Model for FoldingWing {
                     ));
                 }
                 let mut oop = OutOfPlane::new(mine.model.clone());
-                oop.tolerance = restored.schedule_tolerance;
-                oop.order = restored.correction_order;
+                restored.tune(&mut oop);
                 for v in oop.stored_state_mut().iter_mut() {
                     *v = r.f64().ok_or_else(|| bad("truncated"))?;
                     if !v.is_finite() {
