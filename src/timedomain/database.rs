@@ -1071,6 +1071,12 @@ impl Database {
         })
     }
 
+    /// The Mach grid's (index, weight) pairs that [`Self::interpolate_point`]
+    /// combines at `mach` (the second weight 0 where one point serves).
+    pub fn mach_weights(&self, mach: f64) -> [(usize, f64); 2] {
+        weights(&self.mach, mach).0
+    }
+
     /// Everything of a grid point interpolated linearly in theta1, phi and
     /// Mach (each clamped to the grid): exact at the grid points, linear in
     /// Q between them since R and E are shared.

@@ -892,15 +892,86 @@ struct StiffPairs {
     /// N_L): the lag rows' share of W_k dA V_k per unit change of the lag
     /// rates.
     w_lag: DMatrix<f64>,
+    /// R^T V at the cached configuration's Mach cell, by parts.
+    rows: RowsV,
+}
+
+/// The current schedule's rows of q'' times V, R^T V = qd A0 V_q - K V_q +
+/// c_v A1 V_v - C V_v + qd D V_L (c_v = rho V b / 2; [`Accel`]'s
+/// `rows_t`), by parts: the database interpolates linearly in Mach, so at
+/// the cached step's configuration (theta1, phi) and within its Mach cell
+/// A0, A1 and D are `sum_m w_m X_m` over the cell's two Mach points (their
+/// matrices at this configuration), and R^T V is a sum of seven n x 2 p
+/// matrices formed once per discretization. On the full model (27 pairs)
+/// this replaces 31 x 248 x 54 multiply-adds per step by 6 x 31 x 54
+/// (elsewhere the product is formed).
+#[derive(Clone, Debug)]
+struct RowsV {
+    /// The configuration's bits and the cell's Mach indices.
+    config: (u64, u64),
+    cell: [usize; 2],
+    /// -(K V_q + C V_v).
+    structural: DMatrix<f64>,
+    /// Per Mach point of the cell: A0 V_q, A1 V_v, D V_L.
+    parts: [[DMatrix<f64>; 3]; 2],
+}
+
+impl RowsV {
+    fn new(db: &Database, s: &Schedule, st: &Structure, v: &DMatrix<f64>) -> Self {
+        let n = st.mass.nrows();
+        let nl = v.nrows() - 2 * n;
+        let (vq, vv, vl) = (v.rows(0, n), v.rows(n, n), v.rows(2 * n, nl));
+        let structural = -(&st.stiffness * vq + &st.damping * vv);
+        let w = db.mach_weights(s.mach());
+        let cell = [w[0].0, if w[1].1 != 0.0 { w[1].0 } else { w[0].0 }];
+        let parts = cell.map(|m| {
+            let p = db.interpolate_point(s.theta1, s.phi, db.mach[m]);
+            [&p.a[0] * vq, &p.a[1] * vv, &p.d * vl]
+        });
+        RowsV {
+            config: (s.theta1.to_bits(), s.phi.to_bits()),
+            cell,
+            structural,
+            parts,
+        }
+    }
+
+    /// `out = R^T V` at `s` (qd, c_v its), false where `s` is outside the
+    /// configuration or the Mach cell (`out` untouched).
+    fn at(&self, db: &Database, s: &Schedule, out: &mut DMatrix<f64>) -> bool {
+        if (s.theta1.to_bits(), s.phi.to_bits()) != self.config {
+            return false;
+        }
+        let mut w = [0.0; 2];
+        for (m, wm) in db.mach_weights(s.mach()) {
+            if wm == 0.0 {
+                continue;
+            }
+            match self.cell.iter().position(|&c| c == m) {
+                Some(k) => w[k] += wm,
+                None => return false,
+            }
+        }
+        let qd = 0.5 * s.density * s.speed * s.speed;
+        let cv = 0.5 * s.density * s.speed * db.semichord;
+        out.copy_from(&self.structural);
+        for (parts, w) in self.parts.iter().zip(w) {
+            if w != 0.0 {
+                for (c, part) in [qd * w, cv * w, qd * w].into_iter().zip(parts) {
+                    add(out.as_mut_slice(), c, part.as_slice());
+                }
+            }
+        }
+        true
+    }
 }
 
 impl StiffPairs {
     /// The stiff pairs of `ss` (the structure `st`, the cached schedule's
     /// `accel`) at the step `h` (`phi` = exp(A h)); None without any.
     fn new(
-        ss: &StateSpace,
-        st: &Structure,
-        accel: &Accel,
+        (ss, st, accel): (&StateSpace, &Structure, &Accel),
+        (db, s): (&Database, &Schedule),
         h: f64,
         phi: &DMatrix<f64>,
     ) -> Option<Self> {
@@ -932,6 +1003,7 @@ impl StiffPairs {
             let (k, i, j) = (r / 4, (r % 4) / 2, r % 2);
             w[(2 * k + i, 2 * n + q)] * v[(2 * n + q, 2 * k + j)]
         });
+        let rows = RowsV::new(db, s, st, &v);
         Some(StiffPairs {
             v,
             w,
@@ -941,6 +1013,7 @@ impl StiffPairs {
             a0v,
             w_v,
             w_lag,
+            rows,
         })
     }
 }
@@ -977,8 +1050,7 @@ struct StiffWork {
 /// lag rates' change on the lag rows).
 fn stiff_split(
     sp: &StiffPairs,
-    c: &Correction,
-    at: &Accel,
+    (c, at, db): (&Correction, &Accel, &Database),
     x: &DVector<f64>,
     g: &DVector<f64>,
     h: f64,
@@ -1020,9 +1092,11 @@ fn stiff_split(
     gemv(w.zeta.as_mut_slice(), 1.0, &sp.w, w.xr.as_slice(), false);
     // dA V on the rows of q'': Mbar^-1 R^T V - A0's (R^T V by columns,
     // [`gemv_rows`]).
-    by_columns(&mut w.rows_v, &sp.v, |o, x| {
-        gemv_rows(o, 1.0, &at.rows_t, x, false)
-    });
+    if !sp.rows.at(db, &at.schedule, &mut w.rows_v) {
+        by_columns(&mut w.rows_v, &sp.v, |o, x| {
+            gemv_rows(o, 1.0, &at.rows_t, x, false)
+        });
+    }
     by_columns(&mut w.dav, &w.rows_v, |o, x| {
         gemv(o, 1.0, &at.minv, x, false)
     });
@@ -2144,7 +2218,7 @@ impl OutOfPlane {
                         // ([`StiffPairs`]), exponentiated below.
                         let stiff = c.stiff.as_deref();
                         if let Some(sp) = stiff {
-                            stiff_split(sp, c, at, state, &w.g, h, &mut w.stiff);
+                            stiff_split(sp, (c, at, db), state, &w.g, h, &mut w.stiff);
                         }
                         let state = match stiff {
                             Some(_) => &w.stiff.xr,
@@ -2680,7 +2754,7 @@ impl OutOfPlane {
         let st = self.model.structure_at(s.theta1, s.phi)?;
         let accel = self.model.accel(s, &st)?;
         let stiff = stiff
-            .and_then(|phi| StiffPairs::new(ss, &st, &accel, h, phi))
+            .and_then(|phi| StiffPairs::new((ss, &st, &accel), (&self.model.database, s), h, phi))
             .map(Box::new);
         Ok(Some(Box::new(Correction {
             accel,
@@ -3332,6 +3406,51 @@ mod tests {
         let expected = (j(0) * full(&v[0]) + j(2) * full(&v[2])) * -2.0;
         let err = (&got - &expected).amax() / expected.amax();
         assert!(err < 1e-12, "the second sum: {err:.1e}");
+    }
+
+    /// [`RowsV`] (R^T V by the Mach cell's parts) against the product by
+    /// the current schedule's rows (`Accel::rows_t`, interpolated and
+    /// assembled as every step does), on the shipped database at m = 10,
+    /// V and rho moved within the cell; outside it, no answer. (Skipped
+    /// without build/resources/aero.db, which `scripts/deploy.sh` builds.)
+    #[test]
+    fn the_rows_times_v_by_parts_match_the_product() {
+        use crate::model::params::Params;
+        use crate::structure::WingOptions;
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("build/resources/aero.db");
+        let Ok(db) = Database::read(&path) else {
+            return;
+        };
+        let p = Params::default();
+        let st = WingStructure::new(&p, &WingOptions::default()).unwrap();
+        let model = OutOfPlaneModel::reduced(st, Arc::new(db), 10).unwrap();
+        let s0 = Schedule {
+            theta1: p.lock_theta1,
+            phi: p.lock_phi,
+            speed: 250.0,
+            density: 1.1,
+            sound_speed: 340.29,
+        };
+        let st0 = model.structure_at(s0.theta1, s0.phi).unwrap();
+        let ns = model.state_space(&s0).unwrap().0.len();
+        let v = DMatrix::from_fn(ns, 4, |i, j| ((i * 5 + j) as f64 * 0.3).sin());
+        let rows = RowsV::new(&model.database, &s0, &st0, &v);
+        for (speed, density) in [(250.0, 1.1), (262.0, 1.05), (240.0, 1.2)] {
+            let s = Schedule {
+                speed,
+                density,
+                ..s0
+            };
+            let direct = model.accel(&s, &st0).unwrap().rows_t.tr_mul(&v);
+            let mut parts = DMatrix::zeros(direct.nrows(), direct.ncols());
+            assert!(rows.at(&model.database, &s, &mut parts), "{s:?}");
+            let err = (&parts - &direct).amax() / direct.amax();
+            assert!(err < 1e-12, "{speed} {density}: {err:.1e}");
+        }
+        // Mach 0.88: the next cell of the grid.
+        let far = Schedule { speed: 300.0, ..s0 };
+        let mut parts = DMatrix::zeros(10, 4);
+        assert!(!rows.at(&model.database, &far, &mut parts));
     }
 
     /// exp2 (the closed form) against the Taylor exponential of the 2 x 2
