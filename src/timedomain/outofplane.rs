@@ -886,8 +886,8 @@ struct StiffPairs {
     /// A0's rows of q'' times V (n x 2 p), as [`perturbation`] forms them
     /// (Mbar0^-1 times the cached schedule's rows).
     a0v: DMatrix<f64>,
-    /// W's columns of q' (2 p x n).
-    w_v: DMatrix<f64>,
+    /// W's columns of q', transposed (n x 2 p: W_k's rows contiguous).
+    w_vt: DMatrix<f64>,
     /// Row 4 k + 2 i + j: `W_k[i, L_q] V_k[L_q, j]` over the lags q (4 p x
     /// N_L): the lag rows' share of W_k dA V_k per unit change of the lag
     /// rates.
@@ -998,7 +998,7 @@ impl StiffPairs {
         let phi_v = phi * &v;
         let a0v = &accel.minv * accel.rows_t.tr_mul(&v);
         let n = ss.n;
-        let w_v = w.columns(n, n).into_owned();
+        let w_vt = w.columns(n, n).transpose();
         let w_lag = DMatrix::from_fn(4 * p, ns - 2 * n, |r, q| {
             let (k, i, j) = (r / 4, (r % 4) / 2, r % 2);
             w[(2 * k + i, 2 * n + q)] * v[(2 * n + q, 2 * k + j)]
@@ -1011,7 +1011,7 @@ impl StiffPairs {
             e0,
             phi_v,
             a0v,
-            w_v,
+            w_vt,
             w_lag,
             rows,
         })
@@ -1034,9 +1034,6 @@ struct StiffWork {
     /// The lag rates' change (N_L), and `w_lag` times it (4 p).
     dlag: Vec<f64>,
     lag_share: Vec<f64>,
-    /// W_v dA V on the rows of q'' (2 p x 2 p; its 2 x 2 diagonal blocks
-    /// are used).
-    wdav: DMatrix<f64>,
     /// x - V zeta and the pairs' free motion (states).
     xr: DVector<f64>,
     free: DVector<f64>,
@@ -1070,7 +1067,6 @@ fn stiff_split(
             dav: DMatrix::zeros(n, p2),
             dlag: vec![0.0; at.lag.len()],
             lag_share: vec![0.0; 2 * p2],
-            wdav: DMatrix::zeros(p2, p2),
             xr: DVector::zeros(ns),
             free: DVector::zeros(ns),
         };
@@ -1106,12 +1102,23 @@ fn stiff_split(
     }
     // (As products: the dot products one by one ran latency-bound.)
     gemv(&mut w.lag_share, 1.0, &sp.w_lag, &w.dlag, false);
-    by_columns(&mut w.wdav, &w.dav, |o, x| gemv(o, 1.0, &sp.w_v, x, false));
     for (k, (l, e0)) in sp.l.iter().zip(&sp.e0).enumerate() {
+        // W_k's q' columns times dA V_k: the 2 x 2 block alone, its four
+        // sums side by side (the whole W_v dA V was 2 p x n x 2 p).
+        // (Column-major: column c is [c n, (c + 1) n).)
+        let (wt, dv) = (sp.w_vt.as_slice(), w.dav.as_slice());
+        let (w0, w1) = (&wt[2 * k * n..][..n], &wt[(2 * k + 1) * n..][..n]);
+        let (d0, d1) = (&dv[2 * k * n..][..n], &dv[(2 * k + 1) * n..][..n]);
+        let mut b = [0.0; 4];
+        for r in 0..n {
+            b[0] += w0[r] * d0[r];
+            b[1] += w0[r] * d1[r];
+            b[2] += w1[r] * d0[r];
+            b[3] += w1[r] * d1[r];
+        }
         let mut m = *l;
         for (ij, m) in m.iter_mut().enumerate() {
-            let (i, j) = (ij / 2, ij % 2);
-            *m += w.wdav[(2 * k + i, 2 * k + j)] + w.lag_share[4 * k + ij];
+            *m += b[ij] + w.lag_share[4 * k + ij];
         }
         let e = exp2(m, h);
         let (z0, z1) = (w.zeta[2 * k], w.zeta[2 * k + 1]);
