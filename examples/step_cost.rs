@@ -12,7 +12,8 @@
 //! A tolerance large enough that no step is discretized anew (0.3 for the
 //! default span) measures the corrected step alone; each line gives the
 //! fastest of the runs (the machines are shared) and the exponentials
-//! computed in the timed steps.
+//! computed in the timed steps, and the heap allocations per timed step
+//! (counted by this example's allocator: none on the hot path).
 
 use foldingwing::fmi::{Fmi2Model, InstantiateContext, NullLogger};
 use foldingwing::fmu_model::variables::vr;
@@ -21,8 +22,36 @@ use foldingwing::model::params::Params;
 use foldingwing::structure::{WingOptions, WingStructure};
 use foldingwing::timedomain::database::Database;
 use foldingwing::timedomain::outofplane::OutOfPlaneModel;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
 use std::time::Instant;
+
+/// The system allocator, counting allocations (this example's process
+/// only: the library has no globals).
+struct Counting(AtomicU64);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        self.0.fetch_add(1, Ordering::Relaxed);
+        // SAFETY: the caller's contract, passed on.
+        unsafe { System.alloc(layout) }
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: the caller's contract, passed on.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        self.0.fetch_add(1, Ordering::Relaxed);
+        // SAFETY: the caller's contract, passed on.
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static ALLOCATIONS: Counting = Counting(AtomicU64::new(0));
 
 /// `bench_fmu`'s manoeuvre: V and rho at `t` s into the timed span.
 fn inputs(t: f64) -> (f64, f64) {
@@ -32,14 +61,15 @@ fn inputs(t: f64) -> (f64, f64) {
     )
 }
 
-/// One run: (us per timed step, exponentials in the timed steps).
+/// One run: (us per timed step, exponentials in the timed steps,
+/// allocations per timed step).
 fn run(
     mdl: &Arc<OutOfPlaneModel>,
     modes: i32,
     tolerance: f64,
     order: i32,
     steps: usize,
-) -> Result<(f64, u64), String> {
+) -> Result<(f64, u64, f64), String> {
     let mut m = FoldingWing::instantiate(&InstantiateContext::default())
         .map_err(|e| format!("{e:?}"))?
         .with_model(mdl.clone());
@@ -66,6 +96,7 @@ fn run(
     let exponentials = |m: &FoldingWing| m.out_of_plane().map_or(0, |o| o.recomputed);
     let before = exponentials(&m);
     let t0 = t;
+    let allocations = ALLOCATIONS.0.load(Ordering::Relaxed);
     let start = Instant::now();
     let mut sink = 0.0;
     for i in 0..steps {
@@ -85,10 +116,15 @@ fn run(
         }
     }
     let elapsed = start.elapsed().as_secs_f64();
+    let allocations = ALLOCATIONS.0.load(Ordering::Relaxed) - allocations;
     if !sink.is_finite() {
         return Err("non-finite outputs".into());
     }
-    Ok((elapsed / steps as f64 * 1e6, exponentials(&m) - before))
+    Ok((
+        elapsed / steps as f64 * 1e6,
+        exponentials(&m) - before,
+        allocations as f64 / steps as f64,
+    ))
 }
 
 fn main() -> Result<(), String> {
@@ -114,14 +150,14 @@ fn main() -> Result<(), String> {
     );
     for &order in &orders {
         let mut best = f64::INFINITY;
-        let mut exps = 0;
+        let (mut exps, mut allocs) = (0, 0.0);
         for _ in 0..runs.max(1) {
-            let (us, e) = run(&mdl, modes, tolerance, order, steps)?;
+            let (us, e, a) = run(&mdl, modes, tolerance, order, steps)?;
             best = best.min(us);
-            exps = e;
+            (exps, allocs) = (e, a);
         }
         println!(
-            "correction_order {order}: {best:.2} us per step ({:.1}x real time), {exps} exponentials in the timed steps",
+            "correction_order {order}: {best:.2} us per step ({:.1}x real time), {exps} exponentials in the timed steps, {allocs:.1} allocations per step",
             1e3 / best
         );
     }

@@ -13,7 +13,7 @@ use nalgebra::DMatrix;
 /// `P A = L U` (L unit lower triangular), both factors in one
 /// column-major array, `perm[i]` the row of A that is row i of P A, and
 /// the reciprocals of U's diagonal.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub struct SmallLu {
     n: usize,
     lu: Vec<f64>,
@@ -25,12 +25,27 @@ impl SmallLu {
     /// The factorization of the square `a`, or None if a pivot is zero or
     /// not finite (A singular to working precision).
     pub fn new(a: &DMatrix<f64>) -> Option<Self> {
+        let mut lu = SmallLu::default();
+        lu.factor(a).then_some(lu)
+    }
+
+    /// [`Self::new`] into this one's storage (no allocation once it has
+    /// held a factorization of `a`'s size): false, and the factors
+    /// unusable, if a pivot is zero or not finite.
+    pub fn factor(&mut self, a: &DMatrix<f64>) -> bool {
         let n = a.nrows();
         assert_eq!(n, a.ncols(), "SmallLu: a square matrix");
+        self.n = n;
         // (nalgebra's storage is column-major too.)
-        let mut lu = a.as_slice().to_vec();
-        let mut perm: Vec<usize> = (0..n).collect();
-        let mut inv_diag = vec![0.0; n];
+        let lu = &mut self.lu;
+        lu.clear();
+        lu.extend_from_slice(a.as_slice());
+        let perm = &mut self.perm;
+        perm.clear();
+        perm.extend(0..n);
+        let inv_diag = &mut self.inv_diag;
+        inv_diag.clear();
+        inv_diag.resize(n, 0.0);
         for k in 0..n {
             // The largest pivot in column k at or below row k.
             let col = &lu[k * n..(k + 1) * n];
@@ -42,7 +57,7 @@ impl SmallLu {
             }
             let pivot = col[p];
             if pivot == 0.0 || !pivot.is_finite() {
-                return None;
+                return false;
             }
             if p != k {
                 for j in 0..n {
@@ -67,12 +82,7 @@ impl SmallLu {
                 }
             }
         }
-        Some(SmallLu {
-            n,
-            lu,
-            perm,
-            inv_diag,
-        })
+        true
     }
 
     /// A^-1, from the factors by rows: `L Y = P`, then `U X = Y`, each a
@@ -80,9 +90,19 @@ impl SmallLu {
     /// (2 n^3 / 3 + n^3 / 2 multiply-adds, vectorized across the
     /// columns), so that a solve becomes one product by X.
     pub fn inverse(&self) -> DMatrix<f64> {
+        let mut out = DMatrix::zeros(self.n, self.n);
+        self.inverse_into(&mut out, &mut Vec::new());
+        out
+    }
+
+    /// [`Self::inverse`] into `out` (n x n), `y` (grown to n^2) its work
+    /// space: no allocation once they have their sizes.
+    pub fn inverse_into(&self, out: &mut DMatrix<f64>, y: &mut Vec<f64>) {
         let n = self.n;
+        assert_eq!(out.shape(), (n, n), "SmallLu: shapes");
         // Row-major Y = P I: row i is e_(perm[i]).
-        let mut y = vec![0.0; n * n];
+        y.clear();
+        y.resize(n * n, 0.0);
         for (i, &p) in self.perm.iter().enumerate() {
             y[i * n + p] = 1.0;
         }
@@ -113,7 +133,11 @@ impl SmallLu {
                 *a *= self.inv_diag[i];
             }
         }
-        DMatrix::from_row_slice(n, n, &y)
+        for i in 0..n {
+            for j in 0..n {
+                out[(i, j)] = y[i * n + j];
+            }
+        }
     }
 
     /// `x <- A^-1 b`, with `b` given in `x`; `work` (n) is scratch.

@@ -460,6 +460,9 @@ impl OutOfPlaneModel {
         Ok(Accel {
             schedule: *s,
             minv: lu.inverse(),
+            mbar,
+            lu,
+            inverse_work: Vec::new(),
             work: RefCell::new(vec![0.0; n]),
             rows_t,
             lag: DVector::from_iterator(db.roots.len(), db.roots.iter().map(|r| r * v / b)),
@@ -520,8 +523,8 @@ impl OutOfPlaneModel {
             }
         }
         let cm = 0.5 * rho * b * b;
-        let mut mbar = st.mass.clone();
-        for ((o, m), a2) in mbar
+        for ((o, m), a2) in acc
+            .mbar
             .as_mut_slice()
             .iter_mut()
             .zip(st.mass.as_slice())
@@ -529,10 +532,10 @@ impl OutOfPlaneModel {
         {
             *o = m - a2 * cm;
         }
-        let Some(lu) = SmallLu::new(&mbar) else {
+        if !acc.lu.factor(&acc.mbar) {
             return Err("the aerodynamic apparent mass leaves M singular".into());
-        };
-        acc.minv = lu.inverse();
+        }
+        acc.lu.inverse_into(&mut acc.minv, &mut acc.inverse_work);
         for (o, r) in acc.lag.iter_mut().zip(db.roots.iter()) {
             *o = r * v / b;
         }
@@ -577,7 +580,7 @@ impl OutOfPlaneModel {
         x: &DVector<f64>,
         g: &DVector<f64>,
         incidence: f64,
-        qa: &mut DVector<f64>,
+        (qa, row): (&mut DVector<f64>, &mut Vec<f64>),
     ) -> [f64; OUTPUTS] {
         let n = self.coordinates();
         let nl = at.lag.len();
@@ -587,12 +590,13 @@ impl OutOfPlaneModel {
         let c1 = 0.5 * s.density * s.speed * b;
         let c2 = 0.5 * s.density * b * b;
         let (q, qdot) = (x.rows(0, n), x.rows(n, n));
+        let qa = &*qa;
         let air: [f64; 3] = std::array::from_fn(|a| {
-            let mut v = qdyn * at.out_a[0].row(a).transpose().dot(&q)
-                + c1 * at.out_a[1].row(a).transpose().dot(&qdot)
-                + c2 * at.out_a[2].row(a).transpose().dot(qa);
+            let mut v = qdyn * row_dot(&at.out_a[0], a, &q, row)
+                + c1 * row_dot(&at.out_a[1], a, &qdot, row)
+                + c2 * row_dot(&at.out_a[2], a, &qa.rows(0, n), row);
             if nl > 0 {
-                v += qdyn * at.out_d.row(a).transpose().dot(&x.rows(2 * n, nl));
+                v += qdyn * row_dot(&at.out_d, a, &x.rows(2 * n, nl), row);
             }
             v + qdyn * at.out_alpha[a] * incidence
         });
@@ -655,6 +659,15 @@ impl OutOfPlaneModel {
             }
         }
     }
+}
+
+/// Row `r` of `m` dotted with `v`: the row copied into `buf` (grown once)
+/// and summed as nalgebra's `row(r).transpose().dot(v)` sums it, without
+/// that owned transpose's allocation.
+fn row_dot(m: &DMatrix<f64>, r: usize, v: &nalgebra::DVectorView<f64>, buf: &mut Vec<f64>) -> f64 {
+    buf.clear();
+    buf.extend(m.row(r).iter());
+    nalgebra::DVectorView::from_slice(buf, buf.len()).dot(v)
 }
 
 /// What the matrices of a step are frozen at.
@@ -815,6 +828,11 @@ struct Accel {
     /// Rows of int rho w, int x rho w, int y rho w at the configuration
     /// ([`OutOfPlaneModel::mass_moment_rows`]).
     moments: [DVector<f64>; 3],
+    /// Mbar, its factors and the inverse's work space, kept so that
+    /// [`OutOfPlaneModel::accel_into`] allocates nothing.
+    mbar: DMatrix<f64>,
+    lu: SmallLu,
+    inverse_work: Vec<f64>,
 }
 
 impl Accel {
@@ -1024,6 +1042,7 @@ struct StiffWork {
     /// Kbar (n x n) and q = Kbar^-1 g (n), with the LU's work space.
     kbar: DMatrix<f64>,
     q: Vec<f64>,
+    lu: SmallLu,
     lu_work: Vec<f64>,
     /// zeta (2 p) and (exp(L~ h) - exp(L h)) zeta (2 p).
     zeta: DVector<f64>,
@@ -1060,6 +1079,7 @@ fn stiff_split(
         *w = StiffWork {
             kbar: DMatrix::zeros(n, n),
             q: vec![0.0; n],
+            lu: SmallLu::default(),
             lu_work: vec![0.0; n],
             zeta: DVector::zeros(p2),
             turn: DVector::zeros(p2),
@@ -1078,16 +1098,16 @@ fn stiff_split(
         }
     }
     w.xr.copy_from(x);
-    if let Some(lu) = SmallLu::new(&w.kbar) {
+    if w.lu.factor(&w.kbar) {
         w.q.copy_from_slice(g.as_slice());
-        lu.solve_in_place(&mut w.q, &mut w.lu_work);
+        w.lu.solve_in_place(&mut w.q, &mut w.lu_work);
         for (f, q) in w.xr.as_mut_slice()[..n].iter_mut().zip(&w.q) {
             *f -= q;
         }
     }
     gemv(w.zeta.as_mut_slice(), 1.0, &sp.w, w.xr.as_slice(), false);
-    // dA V on the rows of q'': Mbar^-1 R^T V - A0's (R^T V by columns,
-    // [`gemv_rows`]).
+    // dA V on the rows of q'': Mbar^-1 R^T V - A0's (R^T V by the Mach
+    // cell's parts, [`RowsV`]; outside the cell by columns, [`gemv_rows`]).
     if !sp.rows.at(db, &at.schedule, &mut w.rows_v) {
         by_columns(&mut w.rows_v, &sp.v, |o, x| {
             gemv_rows(o, 1.0, &at.rows_t, x, false)
@@ -1783,6 +1803,8 @@ struct Work {
     accel: Option<Accel>,
     /// The interpolation buffer of [`OutOfPlaneModel::accel_into`].
     point: Option<GridPoint>,
+    /// An output row of [`OutOfPlaneModel::outputs_direct`] (work space).
+    row: Vec<f64>,
     /// dA x + dB g of a corrected step (states - n), q'' at one schedule (n).
     dx: DVector<f64>,
     qa: DVector<f64>,
@@ -1886,6 +1908,7 @@ impl Work {
             structure: None,
             accel: None,
             point: None,
+            row: Vec::new(),
             dx: DVector::zeros(ns - n),
             qa: DVector::zeros(n),
             delta: DVector::zeros(ns),
@@ -1947,7 +1970,8 @@ impl Work {
 }
 
 /// The rows of q'' at `s` (structure `st`) into `slot`: updated in place
-/// ([`OutOfPlaneModel::accel_into`], no allocation but Mbar's factors)
+/// ([`OutOfPlaneModel::accel_into`], no allocation: Mbar's factors and
+/// inverse in the kept storage too)
 /// when it holds an [`Accel`] of this model's shapes, else formed (the
 /// first schedule). On an error the slot is left empty.
 fn update_accel(
@@ -2961,7 +2985,7 @@ impl OutOfPlane {
             };
             let y = self
                 .model
-                .outputs_direct(at, s, x, &w.g, f.incidence, &mut w.qa);
+                .outputs_direct(at, s, x, &w.g, f.incidence, (&mut w.qa, &mut w.row));
             match &mut w.last {
                 Some((lg, ls, lf, lx, ly)) => {
                     (*lg, *ls, *lf, *ly) = (self.generation.0, *s, *f, y);
