@@ -75,12 +75,21 @@ fn deployed(mdl: &Arc<OutOfPlaneModel>, modes: i32, order: i32) -> (FoldingWing,
     let mut m = FoldingWing::instantiate(&InstantiateContext::default())
         .unwrap()
         .with_model(mdl.clone());
-    m.set_integer(vr::AEROELASTIC_MODES, modes);
-    m.set_integer(vr::CORRECTION_ORDER, order);
-    m.set_real(vr::V, 250.0);
-    m.set_real(vr::RHO, 1.1);
-    m.set_real(vr::ALPHA, 0.02);
-    m.set_real(vr::SCHEDULE_TOLERANCE, 0.3);
+    for (r, value) in [
+        (vr::AEROELASTIC_MODES, modes),
+        (vr::CORRECTION_ORDER, order),
+    ] {
+        m.set_integer(r, value);
+    }
+    let start = [
+        (vr::V, 250.0),
+        (vr::RHO, 1.1),
+        (vr::ALPHA, 0.02),
+        (vr::SCHEDULE_TOLERANCE, 0.3),
+    ];
+    for (r, value) in start {
+        m.set_real(r, value);
+    }
     m.exit_initialization(&mut NullLogger).unwrap();
     assert!(m.get_boolean(vr::AEROELASTIC_ACTIVE));
     let mut t = 0.0;
@@ -92,25 +101,33 @@ fn deployed(mdl: &Arc<OutOfPlaneModel>, modes: i32, order: i32) -> (FoldingWing,
     (m, t)
 }
 
-/// One 1 ms step at (V, rho) and the five outputs a 6-DOF coupling reads.
-fn step(m: &mut FoldingWing, t: f64, v: f64, rho: f64) -> f64 {
-    m.set_real(vr::V, v);
-    m.set_real(vr::RHO, rho);
-    m.do_step(t, 1e-3, &mut NullLogger).unwrap();
-    [
-        vr::ALPHA1,
-        vr::TIP_DEFLECTION,
-        vr::AERO_LIFT,
-        vr::ROOT_FORCE_Z,
-        vr::ROOT_MOMENT_X,
-    ]
-    .into_iter()
-    .map(|r| m.get_real(r))
-    .sum()
-}
+/// The outputs a 6-DOF coupling reads after each step.
+const COUPLED: [u32; 5] = [
+    vr::ALPHA1,
+    vr::TIP_DEFLECTION,
+    vr::AERO_LIFT,
+    vr::ROOT_FORCE_Z,
+    vr::ROOT_MOMENT_X,
+];
 
-fn exponentials(m: &FoldingWing) -> u64 {
-    m.out_of_plane().map_or(0, |o| o.recomputed)
+/// 1 ms steps from `t` at the (V, rho) of `inputs`, the five outputs a
+/// 6-DOF coupling reads after each: (the end time, the allocations on
+/// this thread, the new discretizations). The outputs must be finite.
+fn steps(m: &mut FoldingWing, t: f64, inputs: impl Iterator<Item = (f64, f64)>) -> (f64, u64, u64) {
+    let exponentials = |m: &FoldingWing| m.out_of_plane().map_or(0, |o| o.recomputed);
+    let (before, exps) = (allocations(), exponentials(m));
+    let mut t = t;
+    let mut sink = 0.0;
+    for (v, rho) in inputs {
+        m.set_real(vr::V, v);
+        m.set_real(vr::RHO, rho);
+        m.do_step(t, 1e-3, &mut NullLogger).unwrap();
+        t += 1e-3;
+        sink += COUPLED.iter().map(|&r| m.get_real(r)).sum::<f64>();
+    }
+    let counts = (allocations() - before, exponentials(m) - exps);
+    assert!(sink.is_finite());
+    (t, counts.0, counts.1)
 }
 
 /// Steps with V and rho changing at every step within the tolerance
@@ -119,63 +136,31 @@ fn exponentials(m: &FoldingWing) -> u64 {
 /// tolerance (that step corrected): the corrected and the repeated steps
 /// allocate nothing once warm.
 fn no_allocation_on_the_hot_path(mdl: &Arc<OutOfPlaneModel>, modes: i32) {
+    let manoeuvre = |k: usize| {
+        let s = k as f64 * 1e-3;
+        (
+            250.0 + 2.0 * (4.0 * std::f64::consts::PI * s).sin(),
+            1.1 * (1.0 - 0.05 * s),
+        )
+    };
     for order in [4, 5] {
-        let (mut m, mut t) = deployed(mdl, modes, order);
-        let inputs = |k: usize| {
-            let s = k as f64 * 1e-3;
-            (
-                250.0 + 2.0 * (4.0 * std::f64::consts::PI * s).sin(),
-                1.1 * (1.0 - 0.05 * s),
-            )
-        };
+        let (mut m, t) = deployed(mdl, modes, order);
         // Warm: the discretization and the work spaces' first sizes.
-        let mut sink = 0.0;
-        for k in 0..5 {
-            let (v, rho) = inputs(k);
-            sink += step(&mut m, t, v, rho);
-            t += 1e-3;
-        }
-        let (before, exps) = (allocations(), exponentials(&m));
-        for k in 5..45 {
-            let (v, rho) = inputs(k);
-            sink += step(&mut m, t, v, rho);
-            t += 1e-3;
-        }
-        let corrected = allocations() - before;
-        assert_eq!(
-            exponentials(&m),
-            exps,
-            "a new discretization in the corrected steps"
-        );
+        let (t, _, _) = steps(&mut m, t, (0..5).map(manoeuvre));
+        let (t, corrected, exps) = steps(&mut m, t, (5..45).map(manoeuvre));
+        assert_eq!(exps, 0, "a new discretization in the corrected steps");
         // Held: discretized at the held schedule, then modal.
-        let (v, rho) = inputs(45);
-        for _ in 0..MODAL_AFTER as usize + 100 {
-            sink += step(&mut m, t, v, rho);
-            t += 1e-3;
-        }
-        let before = allocations();
-        for _ in 0..50 {
-            sink += step(&mut m, t, v, rho);
-            t += 1e-3;
-        }
-        let held = allocations() - before;
+        let (v, rho) = manoeuvre(45);
+        let hold = |count: usize| std::iter::repeat_n((v, rho), count);
+        let (t, _, _) = steps(&mut m, t, hold(MODAL_AFTER as usize + 100));
+        let (t, held, _) = steps(&mut m, t, hold(50));
         let modal = m.out_of_plane().unwrap().is_modal();
         // Moved again within the tolerance: the held step corrected (a
         // modal one stays modal).
-        sink += step(&mut m, t, v * 1.001, rho);
-        t += 1e-3;
-        let (before, exps) = (allocations(), exponentials(&m));
-        for k in 1..21 {
-            sink += step(&mut m, t, v * (1.0 + 1e-3 * k as f64), rho);
-            t += 1e-3;
-        }
-        let moved = allocations() - before;
-        assert_eq!(
-            exponentials(&m),
-            exps,
-            "a new discretization in the moved steps"
-        );
-        assert!(sink.is_finite());
+        let moved_by = |k: usize| (v * (1.0 + 1e-3 * k as f64), rho);
+        let (t, _, _) = steps(&mut m, t, (1..2).map(moved_by));
+        let (_, moved, exps) = steps(&mut m, t, (2..22).map(moved_by));
+        assert_eq!(exps, 0, "a new discretization in the moved steps");
         println!(
             "modes {modes}, order {order}: {corrected} allocations in 40 corrected steps, {held} in 50 held steps, {moved} in 20 corrected after them (modal: {modal}, then {})",
             m.out_of_plane().unwrap().is_modal()
