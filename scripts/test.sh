@@ -62,7 +62,7 @@ fi
 # failure instead of a skip).
 if $fmu_ready; then
     step "hardening with the aeroelastic model (release)" env FOLDWING_REQUIRE_AERO=1 \
-        cargo test --release --test hostile_input --test threads --test memory --test long_runs
+        cargo test --release --test hostile_input --test threads --test memory --test long_runs --test allocations
 fi
 
 echo
