@@ -439,7 +439,6 @@ impl FoldingWing {
         (modes, folded)
     }
 
-    /// Load or take the out-of-plane model, as `aeroelastic.enabled` asks.
     /// The instance's settings of the out-of-plane step
     /// (`aeroelastic.schedule_tolerance`, `aeroelastic.correction_order`),
     /// in one place for the three places an out-of-plane model is made
@@ -449,6 +448,7 @@ impl FoldingWing {
         oop.order = self.correction_order;
     }
 
+    /// Load or take the out-of-plane model, as `aeroelastic.enabled` asks.
     fn build_out_of_plane(
         &self,
         logger: &mut dyn Logger,
