@@ -134,8 +134,10 @@ fn steps(m: &mut FoldingWing, t: f64, inputs: impl Iterator<Item = (f64, f64)>) 
 /// (corrected), then held (the settling discretization, then after
 /// [`MODAL_AFTER`] repeats the modal step), then moving again within the
 /// tolerance (that step corrected): the corrected and the repeated steps
-/// allocate nothing once warm.
-fn no_allocation_on_the_hot_path(mdl: &Arc<OutOfPlaneModel>, modes: i32) {
+/// allocate nothing once warm. At order 5 the corrected steps split off
+/// at least `min_pairs` stiff pairs (so that the split is what is
+/// counted).
+fn no_allocation_on_the_hot_path(mdl: &Arc<OutOfPlaneModel>, modes: i32, min_pairs: usize) {
     let manoeuvre = |k: usize| {
         let s = k as f64 * 1e-3;
         (
@@ -149,6 +151,7 @@ fn no_allocation_on_the_hot_path(mdl: &Arc<OutOfPlaneModel>, modes: i32) {
         let (t, _, _) = steps(&mut m, t, (0..5).map(manoeuvre));
         let (t, corrected, exps) = steps(&mut m, t, (5..45).map(manoeuvre));
         assert_eq!(exps, 0, "a new discretization in the corrected steps");
+        let pairs = m.out_of_plane().unwrap().stiff_pairs();
         // Held: discretized at the held schedule, then modal.
         let (v, rho) = manoeuvre(45);
         let hold = |count: usize| std::iter::repeat_n((v, rho), count);
@@ -162,8 +165,13 @@ fn no_allocation_on_the_hot_path(mdl: &Arc<OutOfPlaneModel>, modes: i32) {
         let (_, moved, exps) = steps(&mut m, t, (2..22).map(moved_by));
         assert_eq!(exps, 0, "a new discretization in the moved steps");
         println!(
-            "modes {modes}, order {order}: {corrected} allocations in 40 corrected steps, {held} in 50 held steps, {moved} in 20 corrected after them (modal: {modal}, then {})",
+            "modes {modes}, order {order}: {corrected} allocations in 40 corrected steps ({pairs} stiff pairs), {held} in 50 held steps, {moved} in 20 corrected after them (modal: {modal}, then {})",
             m.out_of_plane().unwrap().is_modal()
+        );
+        // (Order 5 split off stiff pairs where the model has them.)
+        assert!(
+            order < 5 || pairs >= min_pairs,
+            "modes {modes}: {pairs} stiff pairs"
         );
         assert_eq!(
             corrected, 0,
@@ -182,7 +190,7 @@ fn on_the_coarse_model_the_steps_allocate_nothing() {
     let p = Params::default();
     let st = WingStructure::new(&p, &wing_options()).unwrap();
     let mdl = Arc::new(OutOfPlaneModel::new(st, database()).unwrap());
-    no_allocation_on_the_hot_path(&mdl, 0);
+    no_allocation_on_the_hot_path(&mdl, 0, 1);
 }
 
 #[test]
@@ -193,7 +201,8 @@ fn on_the_shipped_database_the_steps_allocate_nothing() {
     let db = Database::read(&dir.join(FILE_NAME)).unwrap();
     let st = WingStructure::new(&Params::default(), &WingOptions::default()).unwrap();
     let mdl = Arc::new(OutOfPlaneModel::new(st, Arc::new(db)).unwrap());
-    for modes in [10, 0] {
-        no_allocation_on_the_hot_path(&mdl, modes);
+    // (Stiff pairs at 1 ms: 6 at m = 10, 27 unreduced.)
+    for (modes, pairs) in [(10, 6), (0, 27)] {
+        no_allocation_on_the_hot_path(&mdl, modes, pairs);
     }
 }

@@ -1061,9 +1061,10 @@ struct StiffWork {
 /// The split of [`StiffPairs`] for the step from `x` (forces `g`, the
 /// current schedule's `at`, the cached one's `c.accel`), into `w.xr` (x -
 /// V zeta) and `w.free` (the pairs' free motion at the end of the step).
-/// Per step: Kbar's LU, and one product of the current rows by V for all
-/// the W_k dA V_k (dA V = Mbar^-1 R^T V - A0's, on the rows of q''; the
-/// lag rates' change on the lag rows).
+/// Per step: Kbar's LU, and R^T V for all the W_k dA V_k (by the Mach
+/// cell's parts, [`RowsV`], or else one product of the current rows by V;
+/// dA V = Mbar^-1 R^T V - A0's, on the rows of q''; the lag rates' change
+/// on the lag rows).
 fn stiff_split(
     sp: &StiffPairs,
     (c, at, db): (&Correction, &Accel, &Database),
@@ -1351,8 +1352,9 @@ pub const CUBIC: u8 = 4;
 /// ([`StiffPairs`]).
 pub const STIFF: u8 = 5;
 
-/// A pair of A0's real modal form is stiff, for [`StiffPairs`], when its
-/// |lambda| h exceeds this.
+/// A pair of A0 is stiff, for [`StiffPairs`], when its |lambda| h exceeds
+/// this (found by [`super::stiff::stiff_pairs`]: inverse iteration from
+/// the structure's normal modes with omega h above 0.75 of it).
 pub const STIFF_TURN: f64 = 4.0;
 
 /// How a step maps the stored state (see [`OutOfPlane::stored_state`]).
@@ -2918,6 +2920,16 @@ impl OutOfPlane {
     /// the same step.
     pub fn stiff(&self) -> bool {
         self.order >= STIFF && self.tolerance > 0.0
+    }
+
+    /// The stiff pairs ([`StiffPairs`]) of the cached step's correction:
+    /// 0 without a step, a correction or any pair.
+    pub fn stiff_pairs(&self) -> usize {
+        self.step
+            .as_ref()
+            .and_then(|st| st.correction.as_ref())
+            .and_then(|c| c.stiff.as_ref())
+            .map_or(0, |sp| sp.l.len())
     }
 
     /// Forget the cached discretization (after the state is restored, say);
