@@ -59,10 +59,17 @@ fi
 
 # The hardening tests again with the out-of-plane aeroelastic model on (they
 # find build/resources/aero.db; FOLDWING_REQUIRE_AERO makes its absence a
-# failure instead of a skip).
+# failure instead of a skip), and the physics checks on the shipped
+# database (the time domain against Pade, the frequency domain and the
+# exact schedule; determinism with the model on; the modal reduction; the
+# library's R^T V by parts), which the debug run above skips.
 if $fmu_ready; then
     step "hardening with the aeroelastic model (release)" env FOLDWING_REQUIRE_AERO=1 \
         cargo test --release --test hostile_input --test threads --test memory --test long_runs --test allocations
+    step "physics on the shipped database (release)" env FOLDWING_REQUIRE_AERO=1 \
+        cargo test --release --test fmu_timedomain --test determinism --test modal_reduction
+    step "library tests on the shipped database (release)" env FOLDWING_REQUIRE_AERO=1 \
+        cargo test --release --lib rows_times_v_by_parts
 fi
 
 echo

@@ -3455,14 +3455,24 @@ mod tests {
     /// the current schedule's rows (`Accel::rows_t`, interpolated and
     /// assembled as every step does), on the shipped database at m = 10,
     /// V and rho moved within the cell; outside it, no answer. (Skipped
-    /// without build/resources/aero.db, which `scripts/deploy.sh` builds.)
+    /// without build/resources/aero.db, which `scripts/deploy.sh` builds,
+    /// unless FOLDWING_REQUIRE_AERO=1: then a failure.)
     #[test]
     fn the_rows_times_v_by_parts_match_the_product() {
         use crate::model::params::Params;
         use crate::structure::WingOptions;
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("build/resources/aero.db");
-        let Ok(db) = Database::read(&path) else {
-            return;
+        let db = match Database::read(&path) {
+            Ok(db) => db,
+            // scripts/test.sh runs this test again once the database is
+            // built, with FOLDWING_REQUIRE_AERO=1: a skip would pass.
+            Err(e) if std::env::var_os("FOLDWING_REQUIRE_AERO").is_some_and(|v| v == "1") => {
+                panic!("{}: {e}", path.display())
+            }
+            Err(e) => {
+                eprintln!("SKIPPED: {}: {e}", path.display());
+                return;
+            }
         };
         let p = Params::default();
         let st = WingStructure::new(&p, &WingOptions::default()).unwrap();
