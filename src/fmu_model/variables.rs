@@ -313,7 +313,7 @@ static VARIABLES: [Variable; 89] = {
         // ---- inputs --------------------------------------------------------
         input("V", vr::V, 0.0, "m/s", 0.0, 3000.0,
             "flight speed (free-stream speed seen by the wing; the free stream is (-V, 0, 0) in frame B)"),
-        input("rho", vr::RHO, 1.224, "kg/m3", 0.0, 10.0, "air density"),
+        input("rho", vr::RHO, 1.224, "kg/m3", 0.0, crate::timedomain::database::DENSITY_MAX, "air density"),
         {
             let mut v = input("impulse", vr::IMPULSE, 0.0, "N.s", 0.0, 1e4,
                 "cumulative impulse delivered by the actuator piston; each increase is applied as one impulse at piston.arm at the communication point where it is seen; it may not decrease");

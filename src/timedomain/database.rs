@@ -62,7 +62,7 @@ use super::flutter_table::{FlutterTable, FlutterTableOptions, NO_FLUTTER};
 use super::minstate::{self, MinStateOptions, SharedLags};
 use super::rational::RationalAero;
 use super::rfa::{
-    fit_roger, fit_roger_grid, fit_roger_minimax, geometric_lags, optimize_lags, RfaError,
+    fit_roger, fit_roger_grid, fit_roger_minimax_given, geometric_lags, optimize_lags, RfaError,
     RogerFit, LAG_RATIO_MIN,
 };
 use crate::aero::gaf::{self, AeroOptions};
@@ -83,6 +83,11 @@ pub const SEARCHED_K: [f64; 17] = [
     0.0, 0.01, 0.02, 0.035, 0.05, 0.075, 0.1, 0.125, 0.15, 0.175, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45,
     0.5,
 ];
+
+/// The densest air the FMU takes (the `rho` input's maximum), kg/m^3:
+/// every database must keep Mbar = M - rho b^2 / 2 A2 positive definite
+/// up to it ([`Database::apparent_mass_density`]).
+pub const DENSITY_MAX: f64 = 10.0;
 
 /// Version of the binary format; bump it when the layout or the meaning of
 /// the content changes.
@@ -432,9 +437,12 @@ pub fn shape_hash(p: &Params, o: &DatabaseOptions) -> u64 {
         put(o.minimax as f64);
         // The search's revision: since c183f48 the searched lags are kept
         // LAG_RATIO_MIN apart and the search restarts once, so that a
-        // cached database of the earlier search is not taken for this one.
+        // cached database of the earlier search is not taken for this one;
+        // since revision 3 a point whose A2 would leave Mbar indefinite
+        // below DENSITY_MAX is refitted (`Database::fit`): the searched
+        // 8 lags had such a point, which an older cached file still holds.
         put(LAG_RATIO_MIN);
-        put(2.0);
+        put(3.0);
     }
     for v in [
         o.lags as f64,
@@ -663,19 +671,21 @@ pub(crate) fn element_error(table: &[DMatrix<Complex64>], fitted: &[DMatrix<Comp
 
 /// Roger's fit of a table with `lags` (none at piston-theory Mach numbers,
 /// where Q is exactly A0 + A1 p: the lag coefficients are then zero), as
-/// A0, A1, A2 and D = [A3 A4 ..].
+/// A0, A1, A2 and D = [A3 A4 ..]; with `a2`, A2 is that, not fitted
+/// (away from piston theory).
 fn roger_point(
     ks: &[f64],
     table: &[DMatrix<Complex64>],
     lags: &[f64],
     piston: bool,
     minimax: usize,
-) -> Result<([DMatrix<f64>; 3], DMatrix<f64>), RfaError> {
+    a2: Option<&DMatrix<f64>>,
+) -> Result<RogerPoint, RfaError> {
     let (n, m) = table[0].shape();
     let fit = if piston {
         fit_roger(ks, table, &[])?
     } else {
-        fit_roger_minimax(ks, table, lags, minimax)?
+        fit_roger_minimax_given(ks, table, lags, minimax, a2)?
     };
     let mut d = DMatrix::zeros(n, lags.len() * m);
     if !piston {
@@ -686,6 +696,97 @@ fn roger_point(
     }
     let c = &fit.coefficients;
     Ok(([c[0].clone(), c[1].clone(), c[2].clone()], d))
+}
+
+/// A0, A1, A2 and D of one grid point ([`roger_point`]).
+type RogerPoint = ([DMatrix<f64>; 3], DMatrix<f64>);
+
+/// A grid point (theta1, phi, Mach).
+pub type GridCorner = (f64, f64, f64);
+
+/// Whether [`bounded_roger_point`] fitted a point again.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Refit {
+    /// The plain fit keeps Mbar positive definite up to [`DENSITY_MAX`].
+    None,
+    /// It did so up to `before` kg/m^3 only: fitted again with A2 = 0.
+    WithoutA2 { before: f64 },
+}
+
+/// [`roger_point`] for Q_hh with an apparent mass that takes no mass
+/// away below [`DENSITY_MAX`]. An A2 that the table hardly determines
+/// (transonic tables, close lags: coefficients of 1e8 that cancel at the
+/// tabulated k) can take more than the wing's mass away in some
+/// direction, and then A has a real root that no step resolves and the
+/// state diverges (the searched 8 lags at theta1 = 90 deg, phi = 0, Mach
+/// 0.95: Mbar indefinite from rho = 0.13 kg/m^3). Such a point is fitted
+/// again without the p^2 term (A2 = 0, as at the piston-theory points:
+/// Mbar = M). (Bounding A2's symmetric part instead, its eigenvalues in
+/// the metric of M clipped, left the large lag coefficients without the
+/// term they cancelled: a fit error of 1e6 % there.)
+fn bounded_roger_point(
+    ks: &[f64],
+    table: &[DMatrix<Complex64>],
+    lags: &[f64],
+    piston: bool,
+    minimax: usize,
+    metric: &MassMetric,
+) -> Result<(RogerPoint, Refit), RfaError> {
+    let plain = roger_point(ks, table, lags, piston, minimax, None)?;
+    let before = metric.density_limit(&plain.0[2]);
+    if piston || before > DENSITY_MAX {
+        return Ok((plain, Refit::None));
+    }
+    let zero = DMatrix::zeros(plain.0[2].nrows(), plain.0[2].ncols());
+    let fit = roger_point(ks, table, lags, piston, minimax, Some(&zero))?;
+    Ok((fit, Refit::WithoutA2 { before }))
+}
+
+/// The structure's mass M (its Cholesky factor L) and the semichord b,
+/// to tell how much mass a fitted A2 takes away: the symmetric part of
+/// Mbar = M - rho b^2 / 2 A2 is positive definite exactly while
+/// rho b^2 / 2 lambda < 1, lambda the largest eigenvalue of
+/// L^-1 sym(A2) L^-T (the Rayleigh quotient of sym(A2) in the metric of
+/// M). A physical apparent mass adds mass (lambda <= 0).
+struct MassMetric {
+    l: DMatrix<f64>,
+    semichord: f64,
+}
+
+impl MassMetric {
+    /// None when M is not positive definite.
+    fn new(mass: &DMatrix<f64>, semichord: f64) -> Option<Self> {
+        Some(MassMetric {
+            l: mass.clone().cholesky()?.l(),
+            semichord,
+        })
+    }
+
+    /// L^-1 sym(a2) L^-T (symmetrized against rounding), None when L is
+    /// singular.
+    fn scaled(&self, a2: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+        let sym = (a2 + a2.transpose()) * 0.5;
+        // L^-1 S, then L^-1 (L^-1 S)^T = L^-1 S L^-T.
+        let x = self.l.solve_lower_triangular(&sym)?;
+        let y = self.l.solve_lower_triangular(&x.transpose())?;
+        Some((&y + y.transpose()) * 0.5)
+    }
+
+    /// The density, kg/m^3, up to which `a2` keeps the symmetric part of
+    /// Mbar positive definite (infinite when it takes no mass away).
+    fn density_limit(&self, a2: &DMatrix<f64>) -> f64 {
+        let Some(y) = self.scaled(a2) else {
+            return 0.0;
+        };
+        let lambda = y.symmetric_eigenvalues().max();
+        if lambda.is_nan() {
+            0.0
+        } else if lambda > 0.0 {
+            2.0 / (self.semichord * self.semichord * lambda)
+        } else {
+            f64::INFINITY
+        }
+    }
 }
 
 /// The roots and E of Roger's form with `lags` for n coordinates.
@@ -833,12 +934,21 @@ impl Database {
         progress("aerodynamic database: fitting Roger's form with shared lags");
         let lags = Database::shared_lags(o, &cells, tables, progress)?;
         let (roots, e) = roger_form(&lags, n);
-        let points: Vec<GridPoint> = cells
+        let mass = WingStructure::new(p, &o.wing)
+            .map_err(|e| DatabaseError::Build(e.to_string()))?
+            .mass()
+            .clone();
+        let metric = MassMetric::new(&mass, semichord).ok_or_else(|| {
+            DatabaseError::Build("the structure's mass matrix is not positive definite".into())
+        })?;
+        let fitted: Vec<(GridPoint, Refit)> = cells
             .par_iter()
             .zip(tables)
             .map(|(&(_, _, m), t)| {
-                let (a, d) = roger_point(&o.k, &t.q, &lags, piston(m), o.minimax)?;
-                let (out_a, out_d) = roger_point(&o.k, &t.outputs, &lags, piston(m), o.minimax)?;
+                let ((a, d), refit) =
+                    bounded_roger_point(&o.k, &t.q, &lags, piston(m), o.minimax, &metric)?;
+                let (out_a, out_d) =
+                    roger_point(&o.k, &t.outputs, &lags, piston(m), o.minimax, None)?;
                 let mut pt = GridPoint {
                     a,
                     d,
@@ -852,9 +962,24 @@ impl Database {
                 pt.fit_error = rational_fit_error(&point_q(&pt, &roots, &e), &o.k, &t.q);
                 pt.output_fit_error =
                     rational_fit_error(&point_outputs(&pt, &roots, &e), &o.k, &t.outputs);
-                Ok(pt)
+                Ok((pt, refit))
             })
             .collect::<Result<_, RfaError>>()?;
+        let mut points = Vec::with_capacity(fitted.len());
+        for (&(t, f, m), (pt, refit)) in cells.iter().zip(fitted) {
+            let at = format!(
+                "theta1 = {:.1} deg, phi = {:.1} deg, Mach {m}",
+                t.to_degrees(),
+                f.to_degrees()
+            );
+            if let Refit::WithoutA2 { before } = refit {
+                progress(&format!(
+                    "aerodynamic database: at {at} the fitted A2 kept Mbar = M - rho b^2/2 A2 positive definite only up to rho = {before:.3} kg/m^3 (the FMU takes up to {DENSITY_MAX}): fitted again without it (A2 = 0), fit error {:.2} %",
+                    100.0 * pt.fit_error
+                ));
+            }
+            points.push(pt);
+        }
         let worst = points.iter().map(|p| p.fit_error).fold(0.0, f64::max);
         progress(&format!(
             "aerodynamic database: done, lags {lags:.4?}, worst fit error {:.3} %",
@@ -975,9 +1100,10 @@ impl Database {
             .zip(tables)
             .map(|(&(_, _, m), t)| {
                 let (a, d, out_a, out_d) = if piston(m) || nl == 0 {
-                    let q = roger_point(&o.k, &t.q, &[], true, 0).expect("k = 0 is tabulated");
-                    let y =
-                        roger_point(&o.k, &t.outputs, &[], true, 0).expect("k = 0 is tabulated");
+                    let q =
+                        roger_point(&o.k, &t.q, &[], true, 0, None).expect("k = 0 is tabulated");
+                    let y = roger_point(&o.k, &t.outputs, &[], true, 0, None)
+                        .expect("k = 0 is tabulated");
                     (
                         q.0,
                         DMatrix::zeros(n, nl),
@@ -1117,6 +1243,46 @@ impl Database {
         if first {
             acc.clear();
         }
+    }
+
+    /// The density, kg/m^3, up to which the apparent mass keeps the
+    /// symmetric part of Mbar = M - rho b^2 / 2 A2 positive definite
+    /// everywhere in the database, for the structure's mass `mass`, and
+    /// the grid point (theta1, phi, Mach) that bounds it (None where no A2
+    /// takes mass away: infinite). Beyond it the kinetic energy is
+    /// indefinite and A has a real root that no step resolves: the state
+    /// diverges within a few steps. The grid points suffice: M is
+    /// constant, A2 is interpolated multilinearly, and the largest
+    /// eigenvalue of a symmetric matrix is convex in each weight, so that
+    /// over a cell it is largest at a corner (and the limit is smallest
+    /// there). An error when M is not positive definite or not in the
+    /// database's coordinates.
+    pub fn apparent_mass_density(
+        &self,
+        mass: &DMatrix<f64>,
+    ) -> Result<(f64, Option<GridCorner>), String> {
+        if mass.shape() != (self.n, self.n) {
+            return Err(format!(
+                "the mass matrix is {} x {}, the database has {} coordinates",
+                mass.nrows(),
+                mass.ncols(),
+                self.n
+            ));
+        }
+        let metric = MassMetric::new(mass, self.semichord)
+            .ok_or("the structure's mass matrix is not positive definite")?;
+        let mut worst = (f64::INFINITY, None);
+        for (i, &t) in self.theta1.iter().enumerate() {
+            for (j, &f) in self.phi.iter().enumerate() {
+                for (m, &mach) in self.mach.iter().enumerate() {
+                    let limit = metric.density_limit(&self.points[self.index(i, j, m)].a[2]);
+                    if limit < worst.0 {
+                        worst = (limit, Some((t, f, mach)));
+                    }
+                }
+            }
+        }
+        Ok(worst)
     }
 
     /// Roger's coefficients at (theta1, phi, Mach), interpolated as
@@ -1959,5 +2125,126 @@ mod tests {
         let got = load_or_build(Some(&dir), &p, &mut |_| {}).unwrap();
         assert_eq!(*got, mine);
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    /// Whether the symmetric part of M - rho b^2 / 2 A2 has a Cholesky
+    /// factor: the definition the density limit is checked against.
+    fn positive_definite(m: &DMatrix<f64>, a2: &DMatrix<f64>, b: f64, rho: f64) -> bool {
+        let mbar = m - a2 * (0.5 * rho * b * b);
+        ((&mbar + mbar.transpose()) * 0.5).cholesky().is_some()
+    }
+
+    /// The density limit against its definition: Mbar's symmetric part
+    /// has a Cholesky factor just below it and none just above, for a
+    /// general (nonsymmetric) A2 and a mass with light directions; in
+    /// closed form for A2 = alpha M (2 / (b^2 alpha)); infinite for an A2
+    /// that adds mass.
+    #[test]
+    fn the_density_limit_is_where_mbar_stops_being_positive_definite() {
+        let n = 6;
+        let b = 0.025;
+        let g = DMatrix::from_fn(n, n, |i, j| ((1 + 3 * i + 5 * j) as f64).sin());
+        let m = &g * g.transpose() * 1e-3 + DMatrix::from_diagonal_element(n, n, 1e-7);
+        let metric = MassMetric::new(&m, b).unwrap();
+        let a2 = DMatrix::from_fn(n, n, |i, j| 40.0 * ((2 + i * i + 7 * j) as f64).cos());
+        let limit = metric.density_limit(&a2);
+        assert!(limit.is_finite() && limit > 0.0, "{limit}");
+        assert!(positive_definite(&m, &a2, b, 0.999 * limit));
+        assert!(!positive_definite(&m, &a2, b, 1.001 * limit));
+        let alpha = 3.0e3;
+        let closed = 2.0 / (b * b * alpha);
+        let got = metric.density_limit(&(&m * alpha));
+        assert!((got / closed - 1.0).abs() < 1e-9, "{got} against {closed}");
+        assert_eq!(metric.density_limit(&(&m * -alpha)), f64::INFINITY);
+    }
+
+    /// The database built keeps Mbar positive definite beyond DENSITY_MAX
+    /// (its limit, found at a grid point, is where the definition says);
+    /// one grid point's A2 set to take mass away (alpha M: the limit 1
+    /// kg/m^3 in closed form) is found, at that point, and the
+    /// out-of-plane model refuses the database with a message that names
+    /// the point and the limit.
+    #[test]
+    fn a_database_whose_apparent_mass_takes_the_mass_away_is_refused() {
+        use crate::timedomain::outofplane::OutOfPlaneModel;
+        let (p, o) = small();
+        let db = built();
+        let wing = WingStructure::new(&p, &o.wing).unwrap();
+        let m = wing.mass().clone();
+        let (limit, at) = db.apparent_mass_density(&m).unwrap();
+        assert!(limit > DENSITY_MAX, "{limit} at {at:?}");
+        if let Some((t, f, mach)) = at {
+            let a2 = &db.interpolate_point(t, f, mach).a[2];
+            assert!(positive_definite(&m, a2, db.semichord, 0.999 * limit));
+            assert!(!positive_definite(&m, a2, db.semichord, 1.001 * limit));
+        }
+        let mut bad = db.clone();
+        let k = bad.index(0, 1, 1);
+        bad.points[k].a[2] = &m * (2.0 / (db.semichord * db.semichord));
+        let (limit, at) = bad.apparent_mass_density(&m).unwrap();
+        assert!((limit - 1.0).abs() < 1e-9, "{limit}");
+        assert_eq!(at, Some((o.theta1[0], o.phi[1], o.mach[1])));
+        let err = OutOfPlaneModel::new(wing, Arc::new(bad)).unwrap_err();
+        assert!(
+            err.contains("phi = 180.0 deg, Mach 0.5") && err.contains("rho = 1.000 kg/m^3"),
+            "{err}"
+        );
+    }
+
+    /// Where the table leaves A2 undetermined: the searched 8 lags (as
+    /// `foldwing database --lags 8 --lag-evaluations 300 --minimax 10 --k`
+    /// SEARCHED_K found them) at theta1 = 90 deg, phi = 0, Mach 0.95 fit
+    /// an A2 that takes more than the wing's mass away below sea-level
+    /// density (Mbar's symmetric part has no Cholesky factor at 1.224
+    /// kg/m^3; the FMU's state diverged there in tests/threads.rs). The
+    /// bounded fit drops it (A2 = 0, Mbar = M), keeps A0 = Q(0), and fits
+    /// the rest again to within a small multiple of the plain fit's
+    /// error. (Slow in debug: one doublet-lattice point at 17 k.)
+    #[test]
+    #[ignore]
+    fn the_bounded_fit_keeps_the_apparent_mass_physical_where_the_table_does_not() {
+        let p = Params::default();
+        let o = DatabaseOptions {
+            k: SEARCHED_K.to_vec(),
+            ..DatabaseOptions::for_params(&p)
+        };
+        let wing = WingStructure::new(&p, &o.wing).unwrap();
+        let m = wing.mass().clone();
+        let deg = std::f64::consts::PI / 180.0;
+        let t = point_tables(&wing, 90.0 * deg, 0.0, 0.95, &o).unwrap();
+        let b = t.semichord;
+        let lags = [
+            0.0555, 0.2365, 0.2493, 0.2657, 0.3349, 0.4079, 0.4289, 0.4688,
+        ];
+        let metric = MassMetric::new(&m, b).unwrap();
+        let plain = roger_point(&o.k, &t.q, &lags, false, 10, None).unwrap();
+        let before = metric.density_limit(&plain.0[2]);
+        assert!(before < 1.224, "{before}");
+        assert!(!positive_definite(&m, &plain.0[2], b, 1.224));
+        let ((a, d), refit) = bounded_roger_point(&o.k, &t.q, &lags, false, 10, &metric).unwrap();
+        assert_eq!(refit, Refit::WithoutA2 { before });
+        assert_eq!(a[2].amax(), 0.0);
+        assert_eq!(a[0], t.q[0].map(|z| z.re));
+        let (roots, e) = roger_form(&lags, m.nrows());
+        let error = |a: [DMatrix<f64>; 3], d: DMatrix<f64>| {
+            let pt = GridPoint {
+                a,
+                d,
+                out_a: std::array::from_fn(|_| DMatrix::zeros(0, m.nrows())),
+                out_d: DMatrix::zeros(0, roots.len()),
+                incidence: DVector::zeros(m.nrows()),
+                out_incidence: DVector::zeros(0),
+                fit_error: 0.0,
+                output_fit_error: 0.0,
+            };
+            rational_fit_error(&point_q(&pt, &roots, &e), &o.k, &t.q)
+        };
+        let (plain_err, err) = (error(plain.0, plain.1), error(a, d));
+        println!(
+            "plain fit: error {:.2} %, Mbar positive definite up to {before:.3} kg/m^3; without A2: error {:.2} %",
+            100.0 * plain_err,
+            100.0 * err
+        );
+        assert!(err < 3.0 * plain_err, "{err} against {plain_err}");
     }
 }

@@ -43,7 +43,7 @@
 //!   deflection itself (a stiffness change of order |w|^2 against the
 //!   structure's omega^2 > 4e5 1/s^2) are neglected.
 
-use super::database::{Database, GridPoint};
+use super::database::{Database, GridPoint, DENSITY_MAX};
 use super::gemv::{gemv, gemv_rows};
 use super::lu::SmallLu;
 use super::rational::RationalAero;
@@ -148,7 +148,10 @@ pub struct OutOfPlaneModel {
 }
 
 impl OutOfPlaneModel {
-    /// Check that the database is in the structure's coordinates.
+    /// Check that the database is in the structure's coordinates and that
+    /// its apparent mass keeps Mbar = M - rho b^2 / 2 A2 positive definite
+    /// for every density the FMU takes ([`Database::apparent_mass_density`]:
+    /// beyond it the state diverges within a few steps).
     pub fn new(structure: WingStructure, database: Arc<Database>) -> Result<Self, String> {
         if database.n != structure.len() {
             return Err(format!(
@@ -156,6 +159,15 @@ impl OutOfPlaneModel {
                 database.n,
                 structure.len()
             ));
+        }
+        if let (limit, Some((t, f, mach))) = database.apparent_mass_density(structure.mass())? {
+            if limit <= DENSITY_MAX {
+                return Err(format!(
+                    "the aerodynamic database's apparent mass A2 at theta1 = {:.1} deg, phi = {:.1} deg, Mach {mach} keeps Mbar = M - rho b^2/2 A2 positive definite only up to rho = {limit:.3} kg/m^3, below the {DENSITY_MAX} kg/m^3 the rho input takes (the out-of-plane state would diverge): rebuild it with this version's `foldwing database`, which fits such points again (delete any cached copy, aero-<hash>.db under ~/.cache/foldwing or $FOLDWING_CACHE)",
+                    t.to_degrees(),
+                    f.to_degrees()
+                ));
+            }
         }
         let inner = MassRows::of_plate(&structure, PlateId::Inner);
         let outer = MassRows::of_plate(&structure, PlateId::Outer);

@@ -87,6 +87,25 @@ pub fn fit_roger(
     table: &[DMatrix<Complex64>],
     lags: &[f64],
 ) -> Result<RogerFit, RfaError> {
+    fit_roger_given(ks, table, lags, None)
+}
+
+/// The basis functions [`basis`] that a fit determines: p, p² (unless A2
+/// is given) and the lags' (indices into the basis).
+fn free_terms(lags: &[f64], a2_given: bool) -> Vec<usize> {
+    (1..3 + lags.len())
+        .filter(|&c| !(a2_given && c == 2))
+        .collect()
+}
+
+/// [`fit_roger`], with A2 given instead of fitted when `a2` is Some (the
+/// table less A2 p² is fitted by the other terms).
+fn fit_roger_given(
+    ks: &[f64],
+    table: &[DMatrix<Complex64>],
+    lags: &[f64],
+    a2: Option<&DMatrix<f64>>,
+) -> Result<RogerFit, RfaError> {
     if ks.first() != Some(&0.0) || table.len() != ks.len() {
         return Err(RfaError::NoSteadyPoint);
     }
@@ -94,10 +113,14 @@ pub fn fit_roger(
     if table.iter().any(|q| q.shape() != (n, m)) {
         return Err(RfaError::ShapeMismatch);
     }
-    let unknowns = 2 + lags.len();
+    let free = free_terms(lags, a2.is_some());
+    let unknowns = free.len();
     let samples = 2 * (ks.len() - 1);
     if samples < unknowns {
         return Err(RfaError::TooFewFrequencies { samples, unknowns });
+    }
+    if a2.is_some_and(|a| a.shape() != (n, m)) {
+        return Err(RfaError::ShapeMismatch);
     }
     let largest_imaginary = table[0].iter().map(|z| z.im.abs()).fold(0.0, f64::max);
     let scale = table[0]
@@ -109,13 +132,14 @@ pub fn fit_roger(
         return Err(RfaError::ComplexSteadyPart { largest_imaginary });
     }
     let a0 = table[0].map(|z| z.re);
-    // Design matrix: rows (Re, Im) per k > 0, columns p, p², lags.
+    // Design matrix: rows (Re, Im) per k > 0, columns p, p² (unless
+    // given), lags.
     let mut x = DMatrix::<f64>::zeros(samples, unknowns);
     for (r, &k) in ks.iter().skip(1).enumerate() {
         let b = basis(Complex64::new(0.0, k), lags);
-        for c in 0..unknowns {
-            x[(2 * r, c)] = b[c + 1].re;
-            x[(2 * r + 1, c)] = b[c + 1].im;
+        for (c, &f) in free.iter().enumerate() {
+            x[(2 * r, c)] = b[f].re;
+            x[(2 * r + 1, c)] = b[f].im;
         }
     }
     // Normalize the columns for conditioning, then solve all elements with
@@ -128,10 +152,14 @@ pub fn fit_roger(
     }
     let svd = x.svd(true, true);
     let mut rhs = DMatrix::<f64>::zeros(samples, n * m);
-    for (r, q) in table.iter().skip(1).enumerate() {
+    for (r, (q, &k)) in table.iter().zip(ks).skip(1).enumerate() {
         for i in 0..n {
             for j in 0..m {
-                let d = q[(i, j)] - Complex64::new(a0[(i, j)], 0.0);
+                let mut d = q[(i, j)] - Complex64::new(a0[(i, j)], 0.0);
+                if let Some(a2) = a2 {
+                    // Less A2 p², p² = -k².
+                    d.re += a2[(i, j)] * k * k;
+                }
                 rhs[(2 * r, i * m + j)] = d.re;
                 rhs[(2 * r + 1, i * m + j)] = d.im;
             }
@@ -142,6 +170,9 @@ pub fn fit_roger(
         .expect("the SVD was computed with U and V");
     let mut coefficients = vec![a0];
     for (c, nc) in norms.iter().enumerate() {
+        if let (2, Some(a2)) = (coefficients.len(), a2) {
+            coefficients.push(a2.clone());
+        }
         let mut a = DMatrix::<f64>::zeros(n, m);
         for i in 0..n {
             for j in 0..m {
@@ -149,6 +180,9 @@ pub fn fit_roger(
             }
         }
         coefficients.push(a);
+    }
+    if let (2, Some(a2)) = (coefficients.len(), a2) {
+        coefficients.push(a2.clone());
     }
     Ok(RogerFit {
         lags: lags.to_vec(),
@@ -168,17 +202,34 @@ pub fn fit_roger_minimax(
     lags: &[f64],
     iterations: usize,
 ) -> Result<RogerFit, RfaError> {
-    let mut fit = fit_roger(ks, table, lags)?;
+    fit_roger_minimax_given(ks, table, lags, iterations, None)
+}
+
+/// [`fit_roger_minimax`] with A2 given instead of fitted when `a2` is
+/// Some ([`fit_roger_given`]).
+pub fn fit_roger_minimax_given(
+    ks: &[f64],
+    table: &[DMatrix<Complex64>],
+    lags: &[f64],
+    iterations: usize,
+    a2: Option<&DMatrix<f64>>,
+) -> Result<RogerFit, RfaError> {
+    let mut fit = fit_roger_given(ks, table, lags, a2)?;
     if iterations == 0 {
         return Ok(fit);
     }
     let (n, m) = table[0].shape();
-    let unknowns = 2 + lags.len();
+    let free = free_terms(lags, a2.is_some());
+    let unknowns = free.len();
     let samples = ks.len() - 1;
-    // Complex basis at k > 0 (columns p, p², p/(p + β)), column-scaled.
+    // Complex basis at k > 0 (columns p, p² unless given, p/(p + β)),
+    // column-scaled.
     let cols: Vec<Vec<Complex64>> = ks[1..]
         .iter()
-        .map(|&k| basis(Complex64::new(0.0, k), lags)[1..].to_vec())
+        .map(|&k| {
+            let b = basis(Complex64::new(0.0, k), lags);
+            free.iter().map(|&f| b[f]).collect()
+        })
         .collect();
     let norms: Vec<f64> = (0..unknowns)
         .map(|c| {
@@ -193,7 +244,14 @@ pub fn fit_roger_minimax(
         for j in 0..m {
             let y: Vec<Complex64> = table[1..]
                 .iter()
-                .map(|q| q[(i, j)] - table[0][(i, j)].re)
+                .zip(&ks[1..])
+                .map(|(q, &k)| {
+                    let mut y = q[(i, j)] - table[0][(i, j)].re;
+                    if let Some(a2) = a2 {
+                        y.re += a2[(i, j)] * k * k;
+                    }
+                    y
+                })
                 .collect();
             let residual = |x: &[f64]| -> Vec<f64> {
                 (0..samples)
@@ -203,9 +261,7 @@ pub fn fit_roger_minimax(
                     })
                     .collect()
             };
-            let mut x: Vec<f64> = (0..unknowns)
-                .map(|c| fit.coefficients[1 + c][(i, j)])
-                .collect();
+            let mut x: Vec<f64> = free.iter().map(|&f| fit.coefficients[f][(i, j)]).collect();
             let mut r = residual(&x);
             let mut best = (r.iter().copied().fold(0.0, f64::max), x.clone());
             if best.0 == 0.0 {
@@ -246,8 +302,8 @@ pub fn fit_roger_minimax(
                     best = (worst, x.clone());
                 }
             }
-            for c in 0..unknowns {
-                fit.coefficients[1 + c][(i, j)] = best.1[c];
+            for (&f, &v) in free.iter().zip(&best.1) {
+                fit.coefficients[f][(i, j)] = v;
             }
         }
     }
@@ -564,6 +620,37 @@ mod tests {
             assert!((a - b).norm() < 1e-9, "{a} vs {b}");
         }
         assert!(fit_error(&fit, &ks, &table) < 1e-10);
+    }
+
+    /// With A2 given, the other terms of a table in the form are
+    /// recovered exactly when it is the true A2 (least squares and
+    /// minimax), and the table with its A2 p^2 part taken out is fitted
+    /// exactly with A2 = 0 given (no p^2 term).
+    #[test]
+    fn a_given_a2_is_kept_and_the_other_terms_fitted() {
+        let ks: Vec<f64> = (0..20).map(|i| i as f64 * 0.1).collect();
+        let lags = [0.2, 0.7];
+        let (table, truth) = exact_table(&ks, &lags);
+        for iterations in [0, 5] {
+            let fit =
+                fit_roger_minimax_given(&ks, &table, &lags, iterations, Some(&truth[2])).unwrap();
+            assert_eq!(fit.coefficients.len(), truth.len());
+            assert_eq!(fit.coefficients[2], truth[2]);
+            for (a, b) in fit.coefficients.iter().zip(&truth) {
+                assert!((a - b).norm() < 1e-9, "{a} vs {b}");
+            }
+        }
+        let without: Vec<DMatrix<Complex64>> = table
+            .iter()
+            .zip(&ks)
+            .map(|(q, &k)| q + truth[2].map(|v| Complex64::new(v * k * k, 0.0)))
+            .collect();
+        let zero = DMatrix::zeros(2, 2);
+        let fit = fit_roger_minimax_given(&ks, &without, &lags, 0, Some(&zero)).unwrap();
+        assert_eq!(fit.coefficients[2], zero);
+        for c in [0, 1, 3, 4] {
+            assert!((&fit.coefficients[c] - &truth[c]).norm() < 1e-9, "term {c}");
+        }
     }
 
     #[test]
