@@ -137,10 +137,11 @@ impl DatabaseOptions {
             mach: vec![0.0, 0.5, 0.8, 0.95, 1.2, 2.0, 3.0],
             // The 6-lag fit of earlier versions: the 8-lag searched fit
             // (`--lags 8 --lag-evaluations 300 --minimax 10 --k` with
-            // SEARCHED_K) fits much better but made the FMU's out-of-plane
-            // state non-finite in tests/threads.rs's aeroelastic case
-            // (docs/timedomain.md): not the default until that is
-            // understood.
+            // SEARCHED_K) fits much better, but it has 310 states instead
+            // of 248 and the FMU's modal step does not engage on it
+            // (docs/timedomain.md, "Fit error"). (Its non-finite state in
+            // tests/threads.rs was an indefinite Mbar, now refitted:
+            // `bounded_roger_point`.)
             k: vec![0.0, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5],
             lags: 6,
             lag_evaluations: 0,
