@@ -13,9 +13,11 @@
 //! 8.2 / 4.5 / 40 / 49 % at Mach 0 / 0.5 / 0.8 / 0.95. The searched fit
 //! (8 lags over [`SEARCHED_K`], [`optimize_lags`] with neighbours at least
 //! [`LAG_RATIO_MIN`] apart, a minimax refinement per element) gives 1.13 /
-//! 0.53 / 5.99 / 38.0 % but is not the default: with it the FMU's
-//! out-of-plane state went non-finite in a hardening test
-//! (docs/timedomain.md, which also says why Mach 0.95 does not fit). Linear interpolation in the fold angle costs 5 % on the flutter
+//! 0.53 / 5.99 / 38.0 % but is not the default: 310 states instead of
+//! 248, and the FMU's modal step does not engage on it
+//! (docs/timedomain.md, which also says why Mach 0.95 does not fit; its
+//! non-finite state in a hardening test was an apparent mass that made
+//! Mbar indefinite, now fitted again: [`bounded_roger_point`]). Linear interpolation in the fold angle costs 5 % on the flutter
 //! speed midway at 30 deg spacing, 1.7 % at 15 deg, 0.8 % at 10 deg
 //! (docs/timedomain.md): hence 15 deg. Between Mach 0.95 and
 //! 1.2 the coefficients are interpolated linearly in Mach: the same bridge
@@ -442,6 +444,9 @@ pub fn shape_hash(p: &Params, o: &DatabaseOptions) -> u64 {
         // since revision 3 a point whose A2 would leave Mbar indefinite
         // below DENSITY_MAX is refitted (`Database::fit`): the searched
         // 8 lags had such a point, which an older cached file still holds.
+        // (An older plain fit with such a point keeps its hash: the
+        // out-of-plane model refuses it, and its message says to delete
+        // the cached copy.)
         put(LAG_RATIO_MIN);
         put(3.0);
     }
@@ -718,13 +723,15 @@ enum Refit {
 /// away below [`DENSITY_MAX`]. An A2 that the table hardly determines
 /// (transonic tables, close lags: coefficients of 1e8 that cancel at the
 /// tabulated k) can take more than the wing's mass away in some
-/// direction, and then A has a real root that no step resolves and the
-/// state diverges (the searched 8 lags at theta1 = 90 deg, phi = 0, Mach
-/// 0.95: Mbar indefinite from rho = 0.13 kg/m^3). Such a point is fitted
-/// again without the p^2 term (A2 = 0, as at the piston-theory points:
-/// Mbar = M). (Bounding A2's symmetric part instead, its eigenvalues in
-/// the metric of M clipped, left the large lag coefficients without the
-/// term they cancelled: a fit error of 1e6 % there.)
+/// direction, and then the kinetic energy is indefinite (the searched 8
+/// lags at theta1 = 90 deg, phi = 0, Mach 0.95: Mbar indefinite from
+/// rho = 0.13 kg/m^3, where A had a real root of 2e6 1/s and the state
+/// diverged). Such a point is fitted again without the p^2 term (A2 = 0,
+/// as at the piston-theory points: Mbar = M). (Bounding A2's symmetric
+/// part instead, its eigenvalues in the metric of M clipped, left the
+/// large lag coefficients without the term they cancelled: a fit error
+/// of 9e5 % there.) The minimum-state form is not refitted: the
+/// out-of-plane model refuses such a database.
 fn bounded_roger_point(
     ks: &[f64],
     table: &[DMatrix<Complex64>],
@@ -1251,8 +1258,10 @@ impl Database {
     /// everywhere in the database, for the structure's mass `mass`, and
     /// the grid point (theta1, phi, Mach) that bounds it (None where no A2
     /// takes mass away: infinite). Beyond it the kinetic energy is
-    /// indefinite and A has a real root that no step resolves: the state
-    /// diverges within a few steps. The grid points suffice: M is
+    /// indefinite: a conservative guard (A2 is not symmetric and the
+    /// system is damped), but in the case found A had a real root of 2e6
+    /// 1/s there and the state diverged within a few steps. The grid
+    /// points suffice: M is
     /// constant, A2 is interpolated multilinearly, and the largest
     /// eigenvalue of a symmetric matrix is convex in each weight, so that
     /// over a cell it is largest at a corner (and the limit is smallest
@@ -2174,11 +2183,12 @@ mod tests {
         let m = wing.mass().clone();
         let (limit, at) = db.apparent_mass_density(&m).unwrap();
         assert!(limit > DENSITY_MAX, "{limit} at {at:?}");
-        if let Some((t, f, mach)) = at {
-            let a2 = &db.interpolate_point(t, f, mach).a[2];
-            assert!(positive_definite(&m, a2, db.semichord, 0.999 * limit));
-            assert!(!positive_definite(&m, a2, db.semichord, 1.001 * limit));
-        }
+        // Some grid point's fitted A2 takes a little mass away: its limit
+        // is where the definition says.
+        let (t, f, mach) = at.expect("a finite limit");
+        let a2 = &db.interpolate_point(t, f, mach).a[2];
+        assert!(positive_definite(&m, a2, db.semichord, 0.999 * limit));
+        assert!(!positive_definite(&m, a2, db.semichord, 1.001 * limit));
         let mut bad = db.clone();
         let k = bad.index(0, 1, 1);
         bad.points[k].a[2] = &m * (2.0 / (db.semichord * db.semichord));

@@ -151,7 +151,8 @@ impl OutOfPlaneModel {
     /// Check that the database is in the structure's coordinates and that
     /// its apparent mass keeps Mbar = M - rho b^2 / 2 A2 positive definite
     /// for every density the FMU takes ([`Database::apparent_mass_density`]:
-    /// beyond it the state diverges within a few steps).
+    /// beyond it the kinetic energy is indefinite, and in the case found
+    /// the state diverged within a few steps).
     pub fn new(structure: WingStructure, database: Arc<Database>) -> Result<Self, String> {
         if database.n != structure.len() {
             return Err(format!(
@@ -163,7 +164,7 @@ impl OutOfPlaneModel {
         if let (limit, Some((t, f, mach))) = database.apparent_mass_density(structure.mass())? {
             if limit <= DENSITY_MAX {
                 return Err(format!(
-                    "the aerodynamic database's apparent mass A2 at theta1 = {:.1} deg, phi = {:.1} deg, Mach {mach} keeps Mbar = M - rho b^2/2 A2 positive definite only up to rho = {limit:.3} kg/m^3, below the {DENSITY_MAX} kg/m^3 the rho input takes (the out-of-plane state would diverge): rebuild it with this version's `foldwing database`, which fits such points again (delete any cached copy, aero-<hash>.db under ~/.cache/foldwing or $FOLDWING_CACHE)",
+                    "the aerodynamic database's apparent mass A2 at theta1 = {:.1} deg, phi = {:.1} deg, Mach {mach} keeps Mbar = M - rho b^2/2 A2 positive definite only up to rho = {limit:.3} kg/m^3, below the {DENSITY_MAX} kg/m^3 the rho input takes (the kinetic energy turns indefinite and the out-of-plane state may diverge): rebuild it with this version's `foldwing database`, which fits such points of Roger's form again without A2 (delete any cached copy, aero-<hash>.db under ~/.cache/foldwing or $FOLDWING_CACHE; a minimum-state database needs other settings)",
                     t.to_degrees(),
                     f.to_degrees()
                 ));

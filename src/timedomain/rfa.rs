@@ -651,6 +651,13 @@ mod tests {
         for c in [0, 1, 3, 4] {
             assert!((&fit.coefficients[c] - &truth[c]).norm() < 1e-9, "term {c}");
         }
+        // No lags: [A0, A1, A2 given].
+        let (table, truth) = exact_table(&ks, &[]);
+        let fit = fit_roger_minimax_given(&ks, &table, &[], 3, Some(&truth[2])).unwrap();
+        assert_eq!(fit.coefficients.len(), 3);
+        for (a, b) in fit.coefficients.iter().zip(&truth) {
+            assert!((a - b).norm() < 1e-9, "{a} vs {b}");
+        }
     }
 
     #[test]
