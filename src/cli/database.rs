@@ -6,7 +6,7 @@
 
 use crate::model::params::Params;
 use crate::structure::WingStructure;
-use crate::timedomain::database::{Database, DatabaseOptions, FitForm, PointTables};
+use crate::timedomain::database::{Database, DatabaseOptions, FitForm, PointTables, DENSITY_MAX};
 use crate::timedomain::minstate::MinStateOptions;
 use clap::Args;
 use std::path::PathBuf;
@@ -151,6 +151,21 @@ pub fn run(a: &DatabaseArgs) -> Result<(), String> {
             t1.to_degrees(),
             line.join(" ")
         );
+    }
+    // What the out-of-plane model checks at initialization
+    // (`Database::apparent_mass_density`), told here so that a database's
+    // margin is seen when it is built.
+    let mass = WingStructure::new(&p, &o.wing)
+        .map_err(|e| e.to_string())?
+        .mass()
+        .clone();
+    match db.apparent_mass_density(&mass)? {
+        (limit, Some((t, f, mach))) => eprintln!(
+            "apparent mass: Mbar = M - rho b^2/2 A2 positive definite up to rho = {limit:.2} kg/m^3 (the FMU takes up to {DENSITY_MAX}), bounded at theta1 = {:.1} deg, phi = {:.1} deg, Mach {mach}",
+            t.to_degrees(),
+            f.to_degrees()
+        ),
+        (_, None) => eprintln!("apparent mass: no grid point's A2 takes mass away"),
     }
     db.write(&a.out).map_err(|e| e.to_string())?;
     eprintln!(
