@@ -755,7 +755,7 @@ fn on_the_shipped_database_the_augmented_exponential_matches_pade() {
         let e_phi = (&phi - pade.view((0, 0), (ns, ns))).amax() / top;
         let e_gamma = (&gamma - pade.view((0, ns), (ns, n))).amax() / top;
         println!(
-            "modes {m} + {f} ({ns} states): block Taylor-16 against Padé {e_phi:.1e} (Phi), {e_gamma:.1e} (Gamma) of the largest entry"
+            "modes {m} + {f} ({ns} states): block Taylor against Padé {e_phi:.1e} (Phi), {e_gamma:.1e} (Gamma) of the largest entry"
         );
         assert!(e_phi < 1e-12 && e_gamma < 1e-12, "{e_phi} {e_gamma}");
     }

@@ -12,3 +12,4 @@ pub mod rational;
 pub mod rfa;
 pub mod statespace;
 pub mod stiff;
+pub mod structured;

@@ -19,6 +19,7 @@
 
 use super::rational::RationalAero;
 use super::rfa::RogerFit;
+use super::structured::RowSplit;
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 
@@ -255,6 +256,17 @@ pub fn exponential(x: &DMatrix<f64>) -> DMatrix<f64> {
     r
 }
 
+/// The infinity norm (largest row sum of magnitudes).
+fn norm_inf(x: &DMatrix<f64>) -> f64 {
+    let mut rows = vec![0.0f64; x.nrows()];
+    for col in x.column_iter() {
+        for (r, v) in rows.iter_mut().zip(col.iter()) {
+            *r += v.abs();
+        }
+    }
+    rows.into_iter().fold(0.0, f64::max)
+}
+
 /// The 1-norm (largest column sum of magnitudes).
 fn norm1(x: &DMatrix<f64>) -> f64 {
     x.column_iter()
@@ -262,17 +274,17 @@ fn norm1(x: &DMatrix<f64>) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// A bound on the truncation of the degree-16 Taylor series of exp(Y),
-/// `sum_{k > 16} ||Y^k|| / k!`, from the norms `t[j] = ||Y^j||` (j = 1 to
-/// 4; `t[0]` = 1): `||Y^k|| <= ||Y^4||^q ||Y^r||` for k = 4 q + r
-/// (submultiplicativity), which for the non-normal matrices of the
-/// aeroelastic model (||Y^4||^(1/4) 0.4 times ||Y|| on the balanced
+/// A bound on the truncation of the degree-`degree` Taylor series of
+/// exp(Y), `sum_{k > degree} ||Y^k|| / k!`, from the norms `t[j] =
+/// ||Y^j||` (j = 1 to 4; `t[0]` = 1): `||Y^k|| <= ||Y^4||^q ||Y^r||` for k
+/// = 4 q + r (submultiplicativity), which for the non-normal matrices of
+/// the aeroelastic model (||Y^4||^(1/4) 0.4 times ||Y|| on the balanced
 /// 80-state model) is far sharper than `||Y||^k`.
-fn taylor16_remainder(t: &[f64; 5]) -> f64 {
+fn taylor_remainder(t: &[f64; 5], degree: usize) -> f64 {
     let mut sum = 0.0;
-    let mut inv_fact = 1.0 / (1..=16).map(f64::from).product::<f64>();
-    for k in 17..=80 {
-        inv_fact /= f64::from(k as u32);
+    let mut inv_fact = 1.0 / (1..=degree).map(|k| k as f64).product::<f64>();
+    for k in degree + 1..=degree + 64 {
+        inv_fact /= k as f64;
         let term = t[4].powi((k / 4) as i32) * t[k % 4] * inv_fact;
         sum += term;
         if term <= 1e-40 * sum {
@@ -299,7 +311,7 @@ fn squarings(t: &[f64; 5]) -> i32 {
         for j in 1..5 {
             y[j] = t[j] * 2f64.powi(-(j as i32) * s);
         }
-        if taylor16_remainder(&y) <= f64::EPSILON / 2.0 * 2f64.powi(-s) {
+        if taylor_remainder(&y, 16) <= f64::EPSILON / 2.0 * 2f64.powi(-s) {
             return s;
         }
     }
@@ -328,6 +340,10 @@ pub fn exponential_augmented(a: &DMatrix<f64>, b: &DMatrix<f64>) -> (DMatrix<f64
             DMatrix::from_element(n, n, f64::NAN),
             DMatrix::from_element(n, m, f64::NAN),
         );
+    }
+    let split = RowSplit::new(a);
+    if split.cost() * STRUCTURED_BELOW <= n * n {
+        return structured_exponential(a, b, &split, t1);
     }
     // X^2 = (A^2, A B), X^3 = (A^3, A^2 B), X^4 = (A^4, A^3 B), unscaled.
     let a2 = a * a;
@@ -383,6 +399,147 @@ pub fn exponential_augmented(a: &DMatrix<f64>, b: &DMatrix<f64>) -> (DMatrix<f64
         std::mem::swap(&mut q, &mut qq);
         corner = c[4 * j];
     }
+    // corner = c_0 = 1: squaring (P, Q, 1) gives (P P, P Q + Q, 1).
+    for _ in 0..s {
+        pp.gemm(1.0, &p, &p, 0.0);
+        qq.copy_from(&q);
+        qq.gemm(1.0, &p, &q, 1.0);
+        std::mem::swap(&mut p, &mut pp);
+        std::mem::swap(&mut q, &mut qq);
+    }
+    (p, q)
+}
+
+/// [`exponential_augmented`] takes the structured path when a product by
+/// A costs at most 1 / STRUCTURED_BELOW of a dense one ([`RowSplit`]).
+const STRUCTURED_BELOW: usize = 3;
+
+/// The highest Taylor degree of the structured path.
+const MAX_DEGREE: usize = 30;
+
+/// The largest ||X / 2^s||_1 the structured path evaluates its
+/// polynomial at (the Horner sums' terms, up to about e^4 / 4 their
+/// result's size, keep their rounding near the degree-16 path's; Higham's
+/// Padé-13 takes 5.4).
+const MAX_SCALED_NORM: f64 = 4.0;
+
+/// The squarings s and the Taylor degree of the structured path, from the
+/// norms `t[j] = ||X^j||_1` and a product by A's cost relative to a dense
+/// product (`relative`): of the pairs whose truncation after the s
+/// squarings is below one rounding, as [`squarings`] asks of degree 16,
+/// and whose scaled norm is at most [`MAX_SCALED_NORM`], the one of least
+/// cost (degree times `relative` plus s dense squarings). Degree 16 at
+/// the 1-norm's s (||X / 2^s||_1 <= 1/2) always qualifies.
+fn degree_and_squarings(t: &[f64; 5], relative: f64) -> (i32, usize) {
+    let by_norm = if t[1] > 0.5 {
+        (t[1] / 0.5).log2().ceil() as i32
+    } else {
+        0
+    };
+    let mut best = (by_norm, 16, 16.0 * relative + by_norm as f64);
+    for s in 0..=by_norm {
+        let mut y = [1.0; 5];
+        for j in 1..5 {
+            y[j] = t[j] * 2f64.powi(-(j as i32) * s);
+        }
+        if y[1] > MAX_SCALED_NORM {
+            continue;
+        }
+        let bound = f64::EPSILON / 2.0 * 2f64.powi(-s);
+        // The bounds on ||Y^k|| / k! (as [`taylor_remainder`]), then the
+        // least degree whose tail is within the bound.
+        let mut terms = [0.0f64; MAX_DEGREE + 65];
+        let (mut inv_fact, mut y4q) = (1.0, 1.0);
+        for (k, term) in terms.iter_mut().enumerate().skip(1) {
+            inv_fact /= k as f64;
+            if k % 4 == 0 {
+                y4q *= y[4];
+            }
+            *term = y4q * y[k % 4] * inv_fact;
+        }
+        let mut tail: f64 = terms[MAX_DEGREE + 1..].iter().sum();
+        let mut degree = None;
+        for m in (1..=MAX_DEGREE).rev() {
+            if tail > bound {
+                break;
+            }
+            degree = Some(m);
+            tail += terms[m];
+        }
+        if let Some(degree) = degree {
+            let cost = degree as f64 * relative + s as f64;
+            if cost < best.2 {
+                best = (s, degree, cost);
+            }
+        }
+    }
+    (best.0, best.1)
+}
+
+/// [`exponential_augmented`] for an A whose products are cheap
+/// ([`RowSplit`]): the Taylor polynomial by Horner's rule,
+/// `R <- X R / 2^s + c_k I` from `R = c_m I`, every step a product by A
+/// (on the block form, `X (P, Q, c) = (A P, A Q + c B, 0)`), then the s
+/// squarings. Horner's m products by the sparse A cost less than
+/// Paterson & Stockmeyer's dense ones, so a higher degree with fewer
+/// squarings pays ([`degree_and_squarings`]): on the 80-state reduced
+/// model at 1 ms, degree 22 and 4 squarings instead of degree 16 and 6.
+fn structured_exponential(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    split: &RowSplit,
+    t1: f64,
+) -> (DMatrix<f64>, DMatrix<f64>) {
+    let (n, m) = (a.nrows(), b.ncols());
+    // Transposed throughout, as one stack Y = [P^T; Q^T] ((n + m) x n:
+    // X (P, Q, c) = (A P, A Q + c B) is Y A^T plus c B^T in Q's rows,
+    // [`RowSplit::mul_t`]'s layout, one product for both blocks).
+    let mut y = DMatrix::zeros(n + m, n);
+    y.rows_mut(0, n).copy_from(&a.transpose());
+    y.rows_mut(n, m).copy_from(&b.transpose());
+    let mut next = DMatrix::zeros(n + m, n);
+    let mut work = DMatrix::zeros(n + m, split.dense_rows());
+    // X^j = (A^j, A^(j-1) B), j = 2 to 4, for their norms: the 1-norm
+    // of X is the largest row sum of Y.
+    let mut t = [1.0, t1, 0.0, 0.0, 0.0];
+    for tj in &mut t[2..] {
+        split.mul_t(1.0, &y, &mut next, &mut work);
+        *tj = norm_inf(&next);
+        std::mem::swap(&mut y, &mut next);
+    }
+    let relative = split.cost() as f64 / (n * n) as f64;
+    let (s, degree) = degree_and_squarings(&t, relative);
+    let alpha = 2f64.powi(-s);
+    // c_k = 1 / k!.
+    let mut c = [1.0f64; MAX_DEGREE + 1];
+    for k in 1..=MAX_DEGREE {
+        c[k] = c[k - 1] / k as f64;
+    }
+    y.fill(0.0);
+    for i in 0..n {
+        y[(i, i)] = c[degree];
+    }
+    let mut corner = c[degree];
+    for k in (0..degree).rev() {
+        split.mul_t(alpha, &y, &mut next, &mut work);
+        let f = alpha * corner;
+        for j in 0..n {
+            next[(j, j)] += c[k];
+            for (v, w) in next
+                .column_mut(j)
+                .rows_mut(n, m)
+                .iter_mut()
+                .zip(b.row(j).iter())
+            {
+                *v += f * w;
+            }
+        }
+        corner = c[k];
+        std::mem::swap(&mut y, &mut next);
+    }
+    let mut p = y.rows(0, n).transpose();
+    let mut q = y.rows(n, m).transpose();
+    let (mut pp, mut qq) = (DMatrix::zeros(n, n), DMatrix::zeros(n, m));
     // corner = c_0 = 1: squaring (P, Q, 1) gives (P P, P Q + Q, 1).
     for _ in 0..s {
         pp.gemm(1.0, &p, &p, 0.0);
@@ -888,12 +1045,96 @@ mod tests {
         assert!((4..=7).contains(&s), "{s}");
         let y: Vec<f64> = (0..5).map(|j| t[j] * 2f64.powi(-(j as i32) * s)).collect();
         assert!(
-            taylor16_remainder(&[y[0], y[1], y[2], y[3], y[4]])
+            taylor_remainder(&[y[0], y[1], y[2], y[3], y[4]], 16)
                 <= f64::EPSILON / 2.0 * 2f64.powi(-s)
         );
         assert_eq!(squarings(&[1.0, 0.4, 0.16, 0.064, 0.0256]), 0);
         let normal = [1.0, 100.0, 1e4, 1e6, 1e8];
         assert_eq!(squarings(&normal), (100.0f64 / 0.5).log2().ceil() as i32);
+    }
+
+    /// The structured path ([`RowSplit`]: Horner by products of the
+    /// sparse A, fewer squarings) against nalgebra's Padé exponential of
+    /// the whole augmented matrix, on an 8-coordinate Roger model with 4
+    /// lags (40 states, the q'' rows dense, stiff modes to 7.7e3 rad/s) at
+    /// steps from 1e-4 to 2 s (up to 16 squarings), balanced as the FMU
+    /// does; and the choice of degree and squarings on the norms of the
+    /// 80-state reduced model at 1 ms.
+    #[test]
+    fn the_structured_exponential_matches_the_pade_exponential() {
+        let n = 8;
+        let mass = DMatrix::from_fn(n, n, |i, j| {
+            if i == j {
+                1.0 + 0.1 * i as f64
+            } else {
+                0.02 / (1.0 + (i as f64 - j as f64).abs())
+            }
+        });
+        let stiffness = DMatrix::from_fn(n, n, |i, j| {
+            if i == j {
+                1e3 * (1.0 + i as f64).powi(4)
+            } else {
+                -30.0 / (1.0 + (i as f64 - j as f64).abs())
+            }
+        });
+        let s = Structure {
+            damping: &stiffness * 2e-5,
+            mass,
+            stiffness,
+        };
+        let fit = RogerFit {
+            lags: vec![0.05, 0.2, 0.6, 1.5],
+            coefficients: (0..7)
+                .map(|c| DMatrix::from_fn(n, n, |i, j| 0.3 * ((c * 11 + i * 3 + j) as f64).sin()))
+                .collect(),
+        };
+        let ss = assemble(&s, &fit, 0.5, 200.0, 1.2);
+        let (ns, m) = (ss.len(), ss.n);
+        for h in [1e-4, 1e-3, 0.01, 0.1, 2.0] {
+            let mut aug = DMatrix::<f64>::zeros(ns + m, ns + m);
+            aug.view_mut((0, 0), (ns, ns)).copy_from(&(&ss.a * h));
+            aug.view_mut((0, ns), (ns, m)).copy_from(&(&ss.b * h));
+            let pade = aug.clone().exp();
+            let mut balanced = aug.clone();
+            let d = balance(&mut balanced);
+            let a = balanced.view((0, 0), (ns, ns)).into_owned();
+            let split = RowSplit::new(&a);
+            assert!(
+                split.cost() * STRUCTURED_BELOW <= ns * ns,
+                "h {h}: structured"
+            );
+            let (mut phi, mut gamma) =
+                exponential_augmented(&a, &balanced.view((0, ns), (ns, m)).into_owned());
+            for j in 0..ns {
+                for i in 0..ns {
+                    phi[(i, j)] *= d[i] / d[j];
+                }
+            }
+            for j in 0..m {
+                for i in 0..ns {
+                    gamma[(i, j)] *= d[i] / d[ns + j];
+                }
+            }
+            let top = pade.amax();
+            let e1 = (&phi - pade.view((0, 0), (ns, ns))).amax() / top;
+            let e2 = (&gamma - pade.view((0, ns), (ns, m))).amax() / top;
+            assert!(e1 < 1e-12 && e2 < 1e-12, "h {h}: {e1:.1e} {e2:.1e}");
+        }
+        // The 80-state model's norms: fewer squarings than degree 16's
+        // criterion takes (6), at a scaled norm within the bound, and a
+        // remainder below the rounding it was chosen for.
+        let t = [1.0, 52.0, 27.6f64.powi(2), 23.2f64.powi(3), 20.7f64.powi(4)];
+        let (s, degree) = degree_and_squarings(&t, 0.145);
+        assert!(
+            s < squarings(&t) && degree > 16 && degree <= MAX_DEGREE,
+            "{s} {degree}"
+        );
+        let y: Vec<f64> = (0..5).map(|j| t[j] * 2f64.powi(-(j as i32) * s)).collect();
+        assert!(y[1] <= MAX_SCALED_NORM);
+        assert!(
+            taylor_remainder(&[y[0], y[1], y[2], y[3], y[4]], degree)
+                <= f64::EPSILON / 2.0 * 2f64.powi(-s)
+        );
     }
 
     /// The real modal form reproduces A (A V = V L, L the real blocks of

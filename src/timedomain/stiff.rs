@@ -21,6 +21,7 @@
 //! Rayleigh quotient `z^T A y / z^T y` (cubic convergence).
 
 use super::statespace::{StateSpace, Structure};
+use super::structured::RowSplit;
 use crate::structure::eigen::normal_modes;
 use nalgebra::DMatrix;
 use num_complex::Complex64 as C;
@@ -56,24 +57,32 @@ struct Blocks<'a> {
     /// (n x n; Roger's form shares each root across the coordinates), so
     /// that S(sigma)'s lag part is `sum_r G_r / (r - sigma)`.
     groups: Vec<(f64, DMatrix<f64>)>,
+    split: RowSplit,
+    /// E, A_qv and A_qL, contiguous.
+    e: DMatrix<f64>,
+    a_v: DMatrix<f64>,
+    a_l: DMatrix<f64>,
 }
 
 type Lu = nalgebra::LU<C, nalgebra::Dyn, nalgebra::Dyn>;
-type View<'a> = nalgebra::DMatrixView<'a, f64>;
 
-/// `m x` (or `m^T x`) for a real m and a complex x, as two real products.
-fn mv(m: View, x: &[C], transpose: bool) -> Vec<C> {
-    let re = nalgebra::DVector::from_iterator(x.len(), x.iter().map(|v| v.re));
-    let im = nalgebra::DVector::from_iterator(x.len(), x.iter().map(|v| v.im));
-    let (yr, yi) = if transpose {
-        (m.tr_mul(&re), m.tr_mul(&im))
+/// `m x` (or `m^T x`) for a real m and a complex x.
+fn mv(m: &DMatrix<f64>, x: &[C], transpose: bool) -> Vec<C> {
+    let rows = m.nrows();
+    let columns = m.as_slice().chunks_exact(rows.max(1)).take(m.ncols());
+    if transpose {
+        columns
+            .map(|col| col.iter().zip(x).map(|(a, x)| x * a).sum())
+            .collect()
     } else {
-        (m * re, m * im)
-    };
-    yr.iter()
-        .zip(yi.iter())
-        .map(|(r, i)| C::new(*r, *i))
-        .collect()
+        let mut y = vec![C::new(0.0, 0.0); rows];
+        for (col, &xj) in columns.zip(x) {
+            for (y, a) in y.iter_mut().zip(col) {
+                *y += xj * a;
+            }
+        }
+        y
+    }
 }
 
 fn dot(a: &[C], b: &[C]) -> C {
@@ -121,7 +130,16 @@ impl<'a> Blocks<'a> {
                 }
             }
         }
-        Blocks { a, n, nl, groups }
+        Blocks {
+            a,
+            n,
+            nl,
+            groups,
+            split: RowSplit::new(a),
+            e: a.view((2 * n, n), (nl, n)).into_owned(),
+            a_v: a.view((n, n), (n, n)).into_owned(),
+            a_l: a.view((n, 2 * n), (n, nl)).into_owned(),
+        }
     }
 
     fn lambda(&self, j: usize) -> f64 {
@@ -130,23 +148,18 @@ impl<'a> Blocks<'a> {
     }
 
     /// A's blocks E (N_L x n), A_qv (n x n) and A_qL (n x N_L).
-    fn coupling(&self) -> (View<'a>, View<'a>, View<'a>) {
-        let (n, nl, a) = (self.n, self.nl, self.a);
-        (
-            a.view((2 * n, n), (nl, n)),
-            a.view((n, n), (n, n)),
-            a.view((n, 2 * n), (n, nl)),
-        )
+    fn coupling(&self) -> (&DMatrix<f64>, &DMatrix<f64>, &DMatrix<f64>) {
+        (&self.e, &self.a_v, &self.a_l)
     }
 
-    /// `y = A x`.
+    /// `y = A x` (A's sparse rows by their entries: [`RowSplit`]).
     fn apply(&self, x: &[C]) -> Vec<C> {
-        mv(self.a.view((0, 0), self.a.shape()), x, false)
+        self.split.apply(x)
     }
 
     /// `y = A^T x`.
     fn apply_t(&self, x: &[C]) -> Vec<C> {
-        mv(self.a.view((0, 0), self.a.shape()), x, true)
+        self.split.apply_t(x)
     }
 
     /// S(sigma) (module docs).
