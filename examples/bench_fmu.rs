@@ -41,6 +41,9 @@
 //! `FOLDWING_BENCH_REFERENCE_SCHEME=2` set the reference's step and scheme
 //! (default 0.1 ms and the FMU's).
 //!
+//! `FOLDWING_BENCH_LAG_MODES=4` sets `aeroelastic.lag_modes` for the
+//! reduced runs (and their own reference).
+//!
 //! `FOLDWING_BENCH_MODES=0,8,10,12,10+4` runs the aeroelastic cases with
 //! those `aeroelastic.modes` (the modal reduction; `m+f`: with
 //! `aeroelastic.folded_modes` f; default 0 alone). In the FMU
@@ -127,6 +130,12 @@ thread_local! {
     static SCHEME: std::cell::Cell<Option<i32>> = const { std::cell::Cell::new(None) };
 }
 
+/// FOLDWING_BENCH_LAG_MODES=4: that `aeroelastic.lag_modes` for every
+/// reduced run (the reduced model's own reference too).
+fn lag_modes() -> Option<i32> {
+    env_list("FOLDWING_BENCH_LAG_MODES").and_then(|v| v.first().copied())
+}
+
 /// A comma-separated list of integers from the environment variable.
 fn env_list(name: &str) -> Option<Vec<i32>> {
     std::env::var(name)
@@ -148,6 +157,9 @@ fn instance<'a>(
     }
     if folded != 0 {
         w.set("aeroelastic.folded_modes", f64::from(folded))?;
+    }
+    if let Some(lags) = lag_modes().filter(|_| modes != 0) {
+        w.set("aeroelastic.lag_modes", f64::from(lags))?;
     }
     if let Some(scheme) = SCHEME.with(|s| s.get()) {
         w.set("aeroelastic.deployment_step", f64::from(scheme))?;
@@ -620,9 +632,15 @@ fn main() -> Result<(), Error> {
                         Some(o) => show(rel_errors(&samples[..o.len()], o)),
                         None => "(the same)".to_string(),
                     };
+                    let lags = match lag_modes() {
+                        Some(l) if modes.0 != 0 => format!(", lag_modes {l}"),
+                        _ => String::new(),
+                    };
                     let label = match scheme {
-                        Some(k) => format!("{}+{}, deployment_step {k}", modes.0, modes.1),
-                        None => format!("{}+{}", modes.0, modes.1),
+                        Some(k) => {
+                            format!("{}+{}{lags}, deployment_step {k}", modes.0, modes.1)
+                        }
+                        None => format!("{}+{}{lags}", modes.0, modes.1),
                     };
                     rows.push((label, tol, wall, err, own_err));
                 }

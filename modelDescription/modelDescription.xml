@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table by `cargo run -p model-description`: do not edit by hand. -->
-<fmiModelDescription fmiVersion="2.0" modelName="FoldingWing" guid="{16cf7df7-b37f-49a1-55c6-5424b53f8e60}" description="Aeroelastic model of a missile&apos;s longitudinal double folding wing: deployment dynamics of the two plates and their loads on the missile" version="0.1.0" generationTool="FoldingWing model-description 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FoldingWing" guid="{26459f2b-df20-cc9b-0777-a2af96a04734}" description="Aeroelastic model of a missile&apos;s longitudinal double folding wing: deployment dynamics of the two plates and their loads on the missile" version="0.1.0" generationTool="FoldingWing model-description 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FoldingWing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -239,189 +239,192 @@
       <Integer min="0" max="31" start="0"/>
     </ScalarVariable>
     <!-- index 45 -->
+    <ScalarVariable name="aeroelastic.lag_modes" valueReference="134" description="with aeroelastic.modes &gt; 0: keeps the aerodynamic lag states (Roger&apos;s, 6 per mode) of the lowest this many modes of the reduction&apos;s basis only, the faster modes&apos; lags dropped with their lag forces (their quasi-steady A0, A1, A2 forces stay, so the forces stay exact at zero frequency); those modes lie above the fitted reduced frequencies (k = omega b / V of 1 to 3 for the six of 946 to 2465 Hz at m = 10 and 250 m/s, against the fit&apos;s 0.5), where the lag terms are the fit&apos;s extrapolation. 0 (the default), or at least the basis&apos;s size, keeps all; ignored with aeroelastic.modes = 0. Measured on the shipped database at m = 10: 4 keeps 44 of the 80 states, the deployed flutter speed unchanged (649.74 m/s, p-k 649.69) and the outputs within 4.3e-5 of all lags&apos; (V and rho every step); through the C API 1.5 to 1.7 times faster with V and rho every step (at tolerance 0.02 60x, every output within 4.6e-7 of the same model&apos;s exact-schedule reference) and 1.7 to 2.7 times during the deployment (README, Lag states of the fast modes)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="31" start="0"/>
+    </ScalarVariable>
+    <!-- index 46 -->
     <ScalarVariable name="aeroelastic.deployment_step" valueReference="132" description="the out-of-plane step while the wing opens (the configuration moving within the step): 3 (the default) exponential time differencing about the matrices of the step&apos;s end configuration, the moving matrices and forcing interpolated quadratically over the step (through its middle, the configuration there from the deployment); 1 the same interpolated linearly; both leave the stiff modes in equilibrium with the end&apos;s matrices, where the outputs are read; 0 the matrices frozen at the mean of the step&apos;s end configurations (as before: root loads some 20 times further off at 1 ms); 2 the fourth-order commutator-free Magnus step on the step&apos;s two Gauss points (two exponentials per step; fourth order where the modes are resolved, the stiff ones as with 0); steps without motion of the configuration are the same with all four (docs/timedomain.md)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="3" start="3"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 47 -->
     <ScalarVariable name="aeroelastic.correction_order" valueReference="133" description="how a step served within aeroelastic.schedule_tolerance is corrected to the current schedule (exponential time differencing about the cached matrices): 5 (the default) the state cubic over the step (its value and rate at both ends, the rates from the current matrices), with the stiff structural pairs (turning more than 4 rad per step) taken out of the cubic and their free motion exponentiated at the current schedule (their eigenvalues shifted by the schedule&apos;s move; the pairs found at each new discretization by inverse iteration from the normal modes): on the shipped model with V and rho every step at the default tolerance, alpha1 some 4 to 7 times and root.force_z 1.6 to 2 times closer to the exact-schedule reference than with 4, at about the same CPU time on the full model (README, Stiff pairs); at tolerance 0.02 every output within 4e-7; 4 the cubic alone; 2 and 3 the state linear over the step (ETD2RK); 1 exponential Euler; 0 none (the cached matrices frozen, the steady forces the current schedule&apos;s) (docs/timedomain.md)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="5" start="5"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 48 -->
     <ScalarVariable name="theta1" valueReference="200" description="inner wing angle about the root pin, from +x toward +y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 49 -->
     <ScalarVariable name="theta2" valueReference="201" description="theta1 - phi (the paper&apos;s absolute outer angle, up to the sense of phi)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 50 -->
     <ScalarVariable name="phi" valueReference="202" description="opening angle of the outer wing about the fold pin (0 folded, pi straight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 51 -->
     <ScalarVariable name="theta1_dot" valueReference="203" description="rate of theta1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 52 -->
     <ScalarVariable name="theta2_dot" valueReference="204" description="rate of theta2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 53 -->
     <ScalarVariable name="phi_dot" valueReference="205" description="rate of phi" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 54 -->
     <ScalarVariable name="inner_locked" valueReference="206" description="the inner lock has engaged" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 55 -->
     <ScalarVariable name="outer_locked" valueReference="207" description="the outer lock has engaged" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 56 -->
     <ScalarVariable name="deployed" valueReference="208" description="both locks have engaged" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 57 -->
     <ScalarVariable name="deploy_time" valueReference="209" description="time at which both locks engaged, -1 before" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 58 -->
     <ScalarVariable name="root.force_x" valueReference="210" description="force of the wing on the missile at O1, frame B, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 59 -->
     <ScalarVariable name="root.force_y" valueReference="211" description="force of the wing on the missile at O1, frame B, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 60 -->
     <ScalarVariable name="root.force_z" valueReference="212" description="force of the wing on the missile at O1, frame B, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 61 -->
     <ScalarVariable name="root.moment_x" valueReference="213" description="moment of the wing on the missile about O1, frame B, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 62 -->
     <ScalarVariable name="root.moment_y" valueReference="214" description="moment of the wing on the missile about O1, frame B, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 63 -->
     <ScalarVariable name="root.moment_z" valueReference="215" description="moment of the wing on the missile about O1, frame B, z (through pin, lock, stop and piston together)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 64 -->
     <ScalarVariable name="fold_pin.moment" valueReference="216" description="moment of the inner wing on the outer wing about the fold pin axis, positive in the sense of increasing phi (spring plus latch or lock)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 65 -->
     <ScalarVariable name="lock.inner_impulse" valueReference="217" description="angular impulse of the inner lock&apos;s impact (about the root pin), 0 before it" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 66 -->
     <ScalarVariable name="lock.outer_impulse" valueReference="218" description="angular impulse of the outer lock&apos;s impact (about the fold pin), 0 before it" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 67 -->
     <ScalarVariable name="latch.released" valueReference="219" description="the latch has released the outer wing" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 68 -->
     <ScalarVariable name="latch.released_at" valueReference="220" description="time of the latch release, -1 before" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 69 -->
     <ScalarVariable name="inner.centroid_x" valueReference="221" description="inner plate centroid, frame B, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 70 -->
     <ScalarVariable name="inner.centroid_y" valueReference="222" description="inner plate centroid, frame B, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 71 -->
     <ScalarVariable name="outer.centroid_x" valueReference="223" description="outer plate centroid, frame B, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 72 -->
     <ScalarVariable name="outer.centroid_y" valueReference="224" description="outer plate centroid, frame B, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 73 -->
     <ScalarVariable name="energy.kinetic" valueReference="225" description="kinetic energy of the in-plane motion relative to the missile" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 74 -->
     <ScalarVariable name="energy.spring" valueReference="226" description="energy stored in the fold spring" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 75 -->
     <ScalarVariable name="body.clearance" valueReference="227" description="smallest distance of the outer plate&apos;s corners from the body wall (negative: inside the body; a warning is logged)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 76 -->
     <ScalarVariable name="alpha1" valueReference="228" description="root torsion: rotation of the wing about the inner span axis x1 (out-of-plane model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 77 -->
     <ScalarVariable name="alpha1_dot" valueReference="229" description="rate of alpha1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 78 -->
     <ScalarVariable name="beta1" valueReference="230" description="root flap: rotation of the inner plate about its chord axis y1 through O1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 79 -->
     <ScalarVariable name="aero.lift" valueReference="231" description="total aerodynamic normal force on both plates along +z (frame B) from the out-of-plane model: incidence plus elastic motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 80 -->
     <ScalarVariable name="tip.deflection" valueReference="232" description="out-of-plane displacement (+z, frame B) of the outer tip&apos;s trailing corner (the corner at c = +c2/2, downstream once deployed)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 81 -->
     <ScalarVariable name="root.torsion_moment" valueReference="233" description="moment in the root torsion spring, torsion.k alpha1, about x1 (on the missile)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 82 -->
     <ScalarVariable name="root.bending_moment" valueReference="234" description="moment in the root flap spring, flap.k beta1, about y1 (on the missile)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 83 -->
     <ScalarVariable name="flutter.speed" valueReference="235" description="flutter speed of the current configuration at the current density and Mach (from the database flutter boundary); 1e6 m/s where there is none, or no boundary in the database" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 84 -->
     <ScalarVariable name="flutter.margin" valueReference="236" description="1 - V / flutter.speed (1 at rest, 0 at flutter, negative beyond)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 85 -->
     <ScalarVariable name="mach" valueReference="237" description="Mach number V / sound_speed at which the aerodynamics are scheduled; 0.95 to 1.2 is the transonic bridge (a warning is logged on entering it)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 86 -->
     <ScalarVariable name="mode1.amplitude" valueReference="238" description="amplitude (kg^0.5 m, mass-normalised) of the lowest normal mode at the current fold angle: phi_k^T M q" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 87 -->
     <ScalarVariable name="mode2.amplitude" valueReference="239" description="amplitude of the second normal mode at the current fold angle" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 87 -->
+    <!-- index 88 -->
     <ScalarVariable name="mode3.amplitude" valueReference="240" description="amplitude of the third normal mode at the current fold angle" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 88 -->
+    <!-- index 89 -->
     <ScalarVariable name="mode4.amplitude" valueReference="241" description="amplitude of the fourth normal mode at the current fold angle" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 89 -->
+    <!-- index 90 -->
     <ScalarVariable name="aeroelastic.active" valueReference="242" description="the out-of-plane aeroelastic model runs (see aeroelastic.enabled)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
       <Unknown index="50" dependencies=""/>
@@ -431,14 +434,14 @@
       <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies="1 2 4 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies="1 2 4 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="59" dependencies="1 2 4 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="60" dependencies="1 2 4 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="61" dependencies="1 2 4 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="62" dependencies="1 2 4 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="63" dependencies="1 2 4 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="64" dependencies=""/>
+      <Unknown index="64" dependencies="1 2 4 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="65" dependencies=""/>
       <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
@@ -452,8 +455,8 @@
       <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies="1 2 4 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="79" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies="1 2 4 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="80" dependencies=""/>
       <Unknown index="81" dependencies=""/>
       <Unknown index="82" dependencies=""/>
@@ -464,51 +467,52 @@
       <Unknown index="87" dependencies=""/>
       <Unknown index="88" dependencies=""/>
       <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="47" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="48" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="49" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="50" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="51" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="52" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="53" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="54" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="55" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="56" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="57" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="58" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="59" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="60" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="61" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="62" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="63" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="64" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="65" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="66" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="67" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="68" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="69" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="70" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="71" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="72" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="73" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="74" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="75" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="76" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="77" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="78" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="79" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="80" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="81" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="82" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="83" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="84" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="85" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="86" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="87" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="88" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="89" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="48" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="49" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="50" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="51" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="52" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="53" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="54" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="55" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="56" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="57" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="58" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="59" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="60" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="61" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="62" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="63" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="64" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="65" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="66" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="67" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="68" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="69" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="70" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="71" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="72" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="73" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="74" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="75" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="76" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="77" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="78" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="79" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="80" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="81" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="82" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="83" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="84" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="85" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="86" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="87" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="88" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="89" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="90" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

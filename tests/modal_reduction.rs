@@ -345,3 +345,137 @@ fn an_out_of_range_mode_count_is_refused_by_name_through_the_c_api() {
     // A Real call on it is refused too.
     assert!(w.set_real(&[r], &[10.0]).is_err());
 }
+
+/// `aeroelastic.lag_modes` ([`OutOfPlaneModel::with_lag_coordinates`]) on
+/// the shipped database at m = 10: the lag states of the six modes above
+/// the fitted reduced frequencies (946 to 2465 Hz) dropped, 44 states of
+/// 80. Against independent references and the model with every lag:
+/// - the deployed flutter speed (Mach 0.5, sea level) within 0.1 % of
+///   all lags' and 1 % of p-k on the doublet lattice's own table (12
+///   normal modes, no rational fit);
+/// - through the FMU, deployed then V and rho changing every 1 ms step
+///   (as `bench_fmu`), every output within 2e-4 of its largest with all
+///   lags (4e-5 measured over 1.5 s);
+/// - a state saved with one lag_modes is refused by an instance with
+///   another, by name, and restored by one with the same;
+/// - without a reduction it is ignored (248 states).
+#[test]
+fn on_the_shipped_database_dropping_the_fast_modes_lags_keeps_flutter_and_outputs() {
+    let Some(dir) = common::aero_resources() else {
+        return;
+    };
+    let db =
+        Arc::new(Database::read(&dir.join(foldingwing::timedomain::database::FILE_NAME)).unwrap());
+    let p = Params::default();
+    let wing = WingStructure::new(&p, &WingOptions::default()).unwrap();
+    let all = OutOfPlaneModel::reduced(wing.clone(), db.clone(), 10).unwrap();
+    let four = OutOfPlaneModel::reduced(wing.clone(), db.clone(), 10)
+        .unwrap()
+        .with_lag_coordinates(4)
+        .unwrap();
+    assert_eq!((all.states(), four.states()), (80, 44));
+    assert_eq!(four.lag_coordinates(), 4);
+    let mach = 0.5;
+    let flutter = |m: &OutOfPlaneModel| {
+        let sch = |v: f64| Schedule {
+            theta1: p.lock_theta1,
+            phi: p.lock_phi,
+            speed: v,
+            density: RHO,
+            sound_speed: v / mach,
+        };
+        let growth = |v: f64| critical(m, &sch(v)).re;
+        first_instability(growth, 200.0, |i| 200.0 + 50.0 * i as f64, 75, 1e-6)
+            .expect("no flutter below 4000 m/s")
+    };
+    let (v_all, v_four) = (flutter(&all), flutter(&four));
+    let speeds: Vec<f64> = (0..150).map(|i| 300.0 + i as f64 * 20.0).collect();
+    let pk = analyse(
+        &wing,
+        p.lock_theta1,
+        p.lock_phi,
+        RHO,
+        &speeds,
+        MachRule::Fixed(mach),
+        &WingFlutterOptions {
+            modes: 12,
+            ..Default::default()
+        },
+    )
+    .unwrap()
+    .pk
+    .flutter()
+    .expect("p-k flutters")
+    .speed;
+    println!("flutter: all lags {v_all:.2} m/s, 4 modes' lags {v_four:.2} m/s, p-k {pk:.2} m/s");
+    assert!((v_four / v_all - 1.0).abs() < 1e-3, "{v_four} vs {v_all}");
+    assert!((v_four / pk - 1.0).abs() < 1e-2, "{v_four} vs p-k {pk}");
+
+    // Through the FMU.
+    let full = Arc::new(OutOfPlaneModel::new(wing.clone(), db.clone()).unwrap());
+    let make = |modes: i32, lags: i32| {
+        let mut m = FoldingWing::instantiate(&InstantiateContext::default())
+            .unwrap()
+            .with_model(full.clone());
+        m.setup_experiment(0.0, None);
+        m.set_integer(vr::AEROELASTIC_MODES, modes);
+        m.set_integer(vr::AEROELASTIC_LAG_MODES, lags);
+        m.set_real(vr::V, 250.0);
+        m.set_real(vr::RHO, 1.1);
+        m.set_real(vr::ALPHA, 0.02);
+        m.exit_initialization(&mut VecLogger::default()).unwrap();
+        m
+    };
+    let outputs = [
+        vr::ALPHA1,
+        vr::TIP_DEFLECTION,
+        vr::AERO_LIFT,
+        vr::ROOT_FORCE_Z,
+        vr::ROOT_MOMENT_X,
+    ];
+    let run = |m: &mut FoldingWing| {
+        let mut t = 0.0;
+        for _ in 0..40 {
+            m.do_step(t, 5e-3, &mut VecLogger::default()).unwrap();
+            t += 5e-3;
+        }
+        let mut y = Vec::new();
+        for i in 0..300 {
+            let s = i as f64 * 1e-3;
+            m.set_real(vr::V, 250.0 + 20.0 * (2.0 * PI * 2.0 * s).sin());
+            m.set_real(vr::RHO, 1.1 * (1.0 - 0.05 * s));
+            m.do_step(t, 1e-3, &mut VecLogger::default()).unwrap();
+            t += 1e-3;
+            y.push(outputs.map(|r| m.get_real(r)));
+        }
+        (y, t)
+    };
+    let (mut a, mut b) = (make(10, 0), make(10, 4));
+    assert_eq!(b.out_of_plane().unwrap().model.states(), 44);
+    let ((ya, _), (yb, t)) = (run(&mut a), run(&mut b));
+    for k in 0..outputs.len() {
+        let top = ya.iter().map(|y| y[k].abs()).fold(0.0, f64::max);
+        let diff = ya
+            .iter()
+            .zip(&yb)
+            .map(|(x, y)| (x[k] - y[k]).abs())
+            .fold(0.0, f64::max);
+        println!("output {k}: {:.1e} of its largest", diff / top);
+        assert!(
+            top > 0.0 && diff <= 2e-4 * top,
+            "output {k}: {diff} of {top}"
+        );
+    }
+    // States: refused by another lag_modes, restored by the same.
+    let saved = b.serialize();
+    let mut c = make(10, 0);
+    let err = c.deserialize(&saved).unwrap_err().to_string();
+    assert!(err.contains("aeroelastic.lag_modes = 4"), "{err}");
+    let mut d = make(10, 4);
+    d.deserialize(&saved).unwrap();
+    b.do_step(t, 1e-3, &mut VecLogger::default()).unwrap();
+    d.do_step(t, 1e-3, &mut VecLogger::default()).unwrap();
+    assert_eq!(b.out_of_plane().unwrap().x(), d.out_of_plane().unwrap().x());
+    // Ignored without a reduction.
+    assert_eq!(make(0, 4).out_of_plane().unwrap().model.states(), 248);
+}

@@ -175,6 +175,9 @@ pub struct FoldingWing {
     modes: u32,
     /// `aeroelastic.folded_modes`: the folded wing's modes added.
     folded_modes: u32,
+    /// `aeroelastic.lag_modes`: the lowest modes whose lag states are
+    /// kept (0: all).
+    lag_modes: u32,
     /// `aeroelastic.deployment_step`: 0 to 3.
     deployment_step: u8,
     /// `aeroelastic.correction_order`: 0 to 5 (`OutOfPlane::order`).
@@ -205,14 +208,26 @@ const STATE_MAGIC: &[u8; 4] = b"FWMS";
 /// step (which decides whether the stored states are modal coordinates);
 /// 4: with `aeroelastic.modes`; 5: with `aeroelastic.deployment_step`;
 /// 6: with the schedule held and served corrected, and for how many steps
-/// (`HELD_AFTER`), and `aeroelastic.correction_order`.
-const STATE_VERSION: u16 = 6;
+/// (`HELD_AFTER`), and `aeroelastic.correction_order`; 7: with
+/// `aeroelastic.lag_modes`.
+const STATE_VERSION: u16 = 7;
 
-/// Models built in this process, by the database's hash and
-/// `aeroelastic.modes`: an FMU reset per case of a sweep builds the
+/// Models built in this process, by the database's hash,
+/// `aeroelastic.modes` and `folded_modes`, and `lag_modes`: an FMU reset per case of a sweep builds the
 /// structure (and projects the database) once (immutable data only: the
 /// instances' computations stay their own).
-type ModelCache = Mutex<HashMap<(u64, (usize, usize)), Arc<OutOfPlaneModel>>>;
+type ModelCache = Mutex<HashMap<(u64, (usize, usize), usize), Arc<OutOfPlaneModel>>>;
+
+/// `aeroelastic.lag_modes` as [`OutOfPlaneModel::lag_coordinates`] keeps
+/// it: 0 where it keeps every coordinate's lags (0, or at least the
+/// model's `coordinates`).
+fn normalized_lags(k: usize, coordinates: usize) -> usize {
+    if k >= coordinates {
+        0
+    } else {
+        k
+    }
+}
 
 fn model_cache() -> &'static ModelCache {
     static CACHE: OnceLock<ModelCache> = OnceLock::new();
@@ -266,6 +281,7 @@ impl FoldingWing {
             schedule_tolerance: variables::SCHEDULE_TOLERANCE,
             modes: 0,
             folded_modes: 0,
+            lag_modes: 0,
             deployment_step: variables::DEPLOYMENT_STEP as u8,
             correction_order: variables::CORRECTION_ORDER as u8,
             given: None,
@@ -439,6 +455,16 @@ impl FoldingWing {
         (modes, folded)
     }
 
+    /// The lag states asked for (`aeroelastic.lag_modes`, 0 without a
+    /// reduction: [`OutOfPlaneModel::with_lag_coordinates`]).
+    fn lag_modes(&self) -> usize {
+        if self.modes == 0 {
+            0
+        } else {
+            self.lag_modes as usize
+        }
+    }
+
     /// The instance's settings of the out-of-plane step
     /// (`aeroelastic.schedule_tolerance`, `aeroelastic.correction_order`),
     /// in one place for the three places an out-of-plane model is made
@@ -462,12 +488,15 @@ impl FoldingWing {
                     "the out-of-plane model given to this instance was built for other structural parameters",
                 ));
             }
-            if m.reduction() != self.reduction() {
+            let lags = normalized_lags(self.lag_modes(), m.coordinates());
+            if m.reduction() != self.reduction() || m.lag_coordinates() != lags {
                 if m.modes() != 0 {
                     return Err(ModelError::new(format!(
-                        "the out-of-plane model given to this instance is reduced to {:?} (deployed, folded) modes, aeroelastic.modes and aeroelastic.folded_modes ask for {:?}",
+                        "the out-of-plane model given to this instance is reduced to {:?} (deployed, folded) modes with the lag states of {} (0: all), aeroelastic.modes, aeroelastic.folded_modes and aeroelastic.lag_modes ask for {:?} and {}",
                         m.reduction(),
-                        self.reduction()
+                        m.lag_coordinates(),
+                        self.reduction(),
+                        self.lag_modes()
                     )));
                 }
                 // A full model given: reduce it as asked.
@@ -479,6 +508,7 @@ impl FoldingWing {
                         modes,
                         folded,
                     )
+                    .and_then(|r| r.with_lag_coordinates(self.lag_modes()))
                     .map_err(ModelError::new)?,
                 )
             } else {
@@ -512,7 +542,7 @@ impl FoldingWing {
                 logger.log(LogCategory::All, m)
             })
             .map_err(|e| ModelError::new(e.to_string()))?;
-            let key = (db.hash, self.reduction());
+            let key = (db.hash, self.reduction(), self.lag_modes());
             let cached = model_cache().lock().unwrap().get(&key).cloned();
             match cached {
                 Some(m) => m,
@@ -523,6 +553,7 @@ impl FoldingWing {
                     let (modes, folded) = self.reduction();
                     let m = Arc::new(
                         OutOfPlaneModel::reduced_folded(st, db.clone(), modes, folded)
+                            .and_then(|r| r.with_lag_coordinates(self.lag_modes()))
                             .map_err(ModelError::new)?,
                     );
                     model_cache().lock().unwrap().insert(key, m.clone());
@@ -902,6 +933,7 @@ impl Fmi2Model for FoldingWing {
         match r {
             vr::AEROELASTIC_MODES => self.modes as i32,
             vr::AEROELASTIC_FOLDED_MODES => self.folded_modes as i32,
+            vr::AEROELASTIC_LAG_MODES => self.lag_modes as i32,
             vr::DEPLOYMENT_STEP => i32::from(self.deployment_step),
             vr::CORRECTION_ORDER => i32::from(self.correction_order),
             _ => 0,
@@ -916,6 +948,9 @@ impl Fmi2Model for FoldingWing {
             self.drop_early_model();
         } else if r == vr::AEROELASTIC_FOLDED_MODES {
             self.folded_modes = value.max(0) as u32;
+            self.drop_early_model();
+        } else if r == vr::AEROELASTIC_LAG_MODES {
+            self.lag_modes = value.max(0) as u32;
             self.drop_early_model();
         } else if r == vr::DEPLOYMENT_STEP {
             // (The table's range, 0 to 2, is checked before.)
@@ -1130,6 +1165,7 @@ impl Fmi2Model for FoldingWing {
         out.extend_from_slice(&self.schedule_tolerance.to_le_bytes());
         out.extend_from_slice(&self.modes.to_le_bytes());
         out.extend_from_slice(&self.folded_modes.to_le_bytes());
+        out.extend_from_slice(&self.lag_modes.to_le_bytes());
         out.push(self.deployment_step);
         out.push(self.correction_order);
         // (A model built early for the outputs is no state: at rest, and
@@ -1241,6 +1277,7 @@ impl Fmi2Model for FoldingWing {
         }
         restored.modes = u32::from_le_bytes(r.take::<4>().ok_or_else(|| bad("truncated"))?);
         restored.folded_modes = u32::from_le_bytes(r.take::<4>().ok_or_else(|| bad("truncated"))?);
+        restored.lag_modes = u32::from_le_bytes(r.take::<4>().ok_or_else(|| bad("truncated"))?);
         restored.deployment_step = match r.take::<1>().ok_or_else(|| bad("truncated"))? {
             [o @ 0..=3] => o,
             _ => return Err(bad("values out of range")),
@@ -1251,6 +1288,7 @@ impl Fmi2Model for FoldingWing {
         };
         if restored.modes > variables::MAX_MODES as u32
             || restored.folded_modes > variables::MAX_MODES as u32
+            || restored.lag_modes > variables::MAX_MODES as u32
         {
             return Err(bad("values out of range"));
         }
@@ -1265,11 +1303,15 @@ impl Fmi2Model for FoldingWing {
                         "it holds out-of-plane states but this instance runs without the aeroelastic model",
                     ));
                 };
-                if mine.model.reduction() != restored.reduction() {
+                let lags = normalized_lags(restored.lag_modes(), mine.model.coordinates());
+                if mine.model.reduction() != restored.reduction()
+                    || mine.model.lag_coordinates() != lags
+                {
                     let (m, f) = restored.reduction();
                     let (mm, mf) = mine.model.reduction();
+                    let (l, ml) = (restored.lag_modes(), mine.model.lag_coordinates());
                     return Err(bad(&format!(
-                        "its out-of-plane states are those of aeroelastic.modes = {m} (aeroelastic.folded_modes = {f}), this instance runs with aeroelastic.modes = {mm} (aeroelastic.folded_modes = {mf})"
+                        "its out-of-plane states are those of aeroelastic.modes = {m} (aeroelastic.folded_modes = {f}, aeroelastic.lag_modes = {l}), this instance runs with aeroelastic.modes = {mm} (aeroelastic.folded_modes = {mf}, aeroelastic.lag_modes = {ml})"
                     )));
                 }
                 if count as usize != mine.stored_state().len()

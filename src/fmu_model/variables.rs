@@ -78,6 +78,7 @@ pub mod vr {
     pub const AEROELASTIC_FOLDED_MODES: u32 = 131;
     pub const DEPLOYMENT_STEP: u32 = 132;
     pub const CORRECTION_ORDER: u32 = 133;
+    pub const AEROELASTIC_LAG_MODES: u32 = 134;
 
     pub const THETA1: u32 = 200;
     pub const THETA2: u32 = 201;
@@ -305,7 +306,7 @@ pub fn default_params() -> Params {
     Params::paper_table1()
 }
 
-static VARIABLES: [Variable; 89] = {
+static VARIABLES: [Variable; 90] = {
     use Causality::*;
     use Variability::*;
     const D: Params = PAPER_TABLE1;
@@ -397,6 +398,8 @@ static VARIABLES: [Variable; 89] = {
             "modal reduction of the out-of-plane model: 0 (the default) integrates all 31 structural coordinates (248 states); m = 1 to 31 projects them onto the m lowest normal modes of the deployed wing (one fixed basis q = T eta: states 2 m + 6 m, a Ritz projection valid at every configuration and most accurate near the deployed one), so that the exponentials and steps shrink with (8 m)^2 to ^3. Measured on the shipped database: m = 10 (80 states) keeps the deployed flutter speed within 0.01 % and the deployed outputs within 1e-4 of the full model's (alpha1 1e-2), and runs about 10 times faster with V and rho changing every step (bench_fmu, default tolerance: 81x to 109x against 8.5x to 11x real time); the deployed modes alone miss the folded wing's deflections during the deployment (tip.deflection 20 % off): add aeroelastic.folded_modes = 4 there (docs/timedomain.md, Modal reduction)"),
         integer_parameter("aeroelastic.folded_modes", vr::AEROELASTIC_FOLDED_MODES, 0, 0, MAX_MODES,
             "with aeroelastic.modes > 0: adds the lowest this many normal modes of the folded wing (phi = 0) to the reduction's basis, mass-orthonormalized against the deployed ones (vectors they already span are dropped), so that the deflections during the deployment are represented too; 0 (the default) keeps the deployed modes alone; ignored with aeroelastic.modes = 0 (docs/timedomain.md)"),
+        integer_parameter("aeroelastic.lag_modes", vr::AEROELASTIC_LAG_MODES, 0, 0, MAX_MODES,
+            "with aeroelastic.modes > 0: keeps the aerodynamic lag states (Roger's, 6 per mode) of the lowest this many modes of the reduction's basis only, the faster modes' lags dropped with their lag forces (their quasi-steady A0, A1, A2 forces stay, so the forces stay exact at zero frequency); those modes lie above the fitted reduced frequencies (k = omega b / V of 1 to 3 for the six of 946 to 2465 Hz at m = 10 and 250 m/s, against the fit's 0.5), where the lag terms are the fit's extrapolation. 0 (the default), or at least the basis's size, keeps all; ignored with aeroelastic.modes = 0. Measured on the shipped database at m = 10: 4 keeps 44 of the 80 states, the deployed flutter speed unchanged (649.74 m/s, p-k 649.69) and the outputs within 4.3e-5 of all lags' (V and rho every step); through the C API 1.5 to 1.7 times faster with V and rho every step (at tolerance 0.02 60x, every output within 4.6e-7 of the same model's exact-schedule reference) and 1.7 to 2.7 times during the deployment (README, Lag states of the fast modes)"),
         integer_parameter("aeroelastic.deployment_step", vr::DEPLOYMENT_STEP, DEPLOYMENT_STEP, 0, 3,
             "the out-of-plane step while the wing opens (the configuration moving within the step): 3 (the default) exponential time differencing about the matrices of the step's end configuration, the moving matrices and forcing interpolated quadratically over the step (through its middle, the configuration there from the deployment); 1 the same interpolated linearly; both leave the stiff modes in equilibrium with the end's matrices, where the outputs are read; 0 the matrices frozen at the mean of the step's end configurations (as before: root loads some 20 times further off at 1 ms); 2 the fourth-order commutator-free Magnus step on the step's two Gauss points (two exponentials per step; fourth order where the modes are resolved, the stiff ones as with 0); steps without motion of the configuration are the same with all four (docs/timedomain.md)"),
         integer_parameter("aeroelastic.correction_order", vr::CORRECTION_ORDER, CORRECTION_ORDER, 0, 5,

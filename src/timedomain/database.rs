@@ -1420,6 +1420,38 @@ impl Database {
         }
     }
 
+    /// The database with only the lag states `keep` (indices into the N_L
+    /// lag states, ascending): the roots, E's rows and the D columns of
+    /// every point's Q_hh and output rows. The rest of the fit (A0, A1,
+    /// A2, the incidence) is unchanged, so it stays exact at k = 0 (a lag
+    /// term vanishes at p = 0). The result is in the general rational
+    /// form (no Roger layout).
+    pub fn keep_lags(&self, keep: &[usize]) -> Database {
+        let points = self
+            .points
+            .iter()
+            .map(|p| GridPoint {
+                d: p.d.select_columns(keep),
+                out_d: p.out_d.select_columns(keep),
+                ..p.clone()
+            })
+            .collect();
+        Database {
+            hash: self.hash,
+            n: self.n,
+            semichord: self.semichord,
+            theta1: self.theta1.clone(),
+            phi: self.phi.clone(),
+            mach: self.mach.clone(),
+            k: self.k.clone(),
+            lags: Vec::new(),
+            roots: keep.iter().map(|&l| self.roots[l]).collect(),
+            e: self.e.select_rows(keep),
+            points,
+            flutter: self.flutter.clone(),
+        }
+    }
+
     /// The worst fit error of Q_hh over the grid.
     pub fn worst_fit_error(&self) -> f64 {
         self.points.iter().map(|p| p.fit_error).fold(0.0, f64::max)

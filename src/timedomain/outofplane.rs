@@ -139,6 +139,9 @@ pub struct OutOfPlaneModel {
     /// the folded wing's modes added) ([`Self::reduced_folded`]); (0, 0)
     /// unreduced.
     reduction: (usize, usize),
+    /// The `k` of [`Self::with_lag_coordinates`] (0: every coordinate's
+    /// lag states).
+    lag_coordinates: usize,
     /// The last [`Self::structure_at`] (its (theta1, phi) bits): a step's
     /// discretization, its correction and the output maps each ask for
     /// the same configuration, and C(phi), Caughey's damping, costs a
@@ -185,6 +188,7 @@ impl OutOfPlaneModel {
             basis: None,
             root_rows: None,
             reduction: (0, 0),
+            lag_coordinates: 0,
             structure_cache: Default::default(),
         })
     }
@@ -328,10 +332,54 @@ impl OutOfPlaneModel {
             tip: &tt * &full.tip,
             root_rows: Some([t.row(0).transpose(), t.row(1).transpose()]),
             reduction: (t.ncols(), 0),
+            lag_coordinates: 0,
             basis: Some(t),
             structure: full.structure,
             structure_cache: Default::default(),
         })
+    }
+
+    /// The model with the aerodynamic lag states of only its first `k`
+    /// coordinates (`aeroelastic.lag_modes`: the lowest k modes of a
+    /// reduction; 0, or k at least the coordinates, keeps all): the lag
+    /// states driven by the other coordinates' rates are dropped, with
+    /// their columns of D ([`Database::keep_lags`]); A0, A1 and A2 stay,
+    /// so the fit stays exact at k = 0. Meant for the modes above the
+    /// fitted reduced frequencies (at m = 10 the six of 946 to 2465 Hz
+    /// have k = omega b / V of 1 to 3 at 250 m/s, beyond the fit's 0.5:
+    /// their lag terms there are the fit's extrapolation). Only on a
+    /// reduced model (the structure's own coordinates are not ordered by
+    /// frequency) and on Roger's layout, where each lag state follows one
+    /// coordinate: otherwise an error.
+    pub fn with_lag_coordinates(mut self, k: usize) -> Result<Self, String> {
+        let n = self.database.n;
+        if k == 0 || k >= n {
+            self.lag_coordinates = 0;
+            return Ok(self);
+        }
+        if self.basis.is_none() {
+            return Err(format!(
+                "aeroelastic.lag_modes = {k} needs a modal reduction (aeroelastic.modes > 0): the lag states are kept for the lowest k modes"
+            ));
+        }
+        let e = &self.database.e;
+        let single = (0..e.nrows()).all(|l| e.row(l).iter().filter(|v| **v != 0.0).count() <= 1);
+        if self.database.lags.is_empty() || !single {
+            return Err(format!(
+                "aeroelastic.lag_modes = {k} needs a database in Roger's form (each lag state driven by one coordinate); this one is a minimum-state fit"
+            ));
+        }
+        let keep: Vec<usize> = (0..e.nrows())
+            .filter(|&l| (k..n).all(|j| e[(l, j)] == 0.0))
+            .collect();
+        self.database = Arc::new(self.database.keep_lags(&keep));
+        self.lag_coordinates = k;
+        Ok(self)
+    }
+
+    /// The k of [`Self::with_lag_coordinates`] (0: all).
+    pub fn lag_coordinates(&self) -> usize {
+        self.lag_coordinates
     }
 
     /// The modes of the reduction (0: none, the structure's coordinates).
