@@ -60,6 +60,45 @@ fn critical(m: &OutOfPlaneModel, s: &Schedule) -> Complex64 {
         .unwrap()
 }
 
+/// The deployed state-space flutter speed of `m` at Mach `mach` held
+/// (the sound speed set to V / mach), density RHO: scanned 200 to 3950
+/// m/s by 50, then bisected on sigma = 0; with the frequency there, Hz.
+fn deployed_flutter(m: &OutOfPlaneModel, p: &Params, mach: f64) -> (f64, f64) {
+    let sch = |v: f64| Schedule {
+        theta1: p.lock_theta1,
+        phi: p.lock_phi,
+        speed: v,
+        density: RHO,
+        sound_speed: v / mach,
+    };
+    let growth = |v: f64| critical(m, &sch(v)).re;
+    let vf = first_instability(growth, 200.0, |i| 200.0 + 50.0 * i as f64, 75, 1e-6)
+        .expect("no flutter below 4000 m/s");
+    (vf, critical(m, &sch(vf)).im / (2.0 * PI))
+}
+
+/// p-k on the doublet lattice's own table (its 12 normal modes, Mach
+/// `mach`, density RHO) at the deployed configuration: (speed, Hz).
+fn deployed_pk(wing: &WingStructure, p: &Params, mach: f64) -> Option<(f64, f64)> {
+    let speeds: Vec<f64> = (0..150).map(|i| 300.0 + i as f64 * 20.0).collect();
+    analyse(
+        wing,
+        p.lock_theta1,
+        p.lock_phi,
+        RHO,
+        &speeds,
+        MachRule::Fixed(mach),
+        &WingFlutterOptions {
+            modes: 12,
+            ..Default::default()
+        },
+    )
+    .unwrap()
+    .pk
+    .flutter()
+    .map(|f| (f.speed, f.freq_hz))
+}
+
 /// The state-space flutter speed of `m` at the deployed configuration
 /// (Mach 0: the coarse database's only point), density `rho`: the lowest
 /// speed where an oscillatory root crosses sigma = 0 (a scan by 25 m/s,
@@ -266,39 +305,10 @@ fn on_the_shipped_database_the_reduced_flutter_speed_approaches_the_full_one_and
     let p = Params::default();
     let wing = WingStructure::new(&p, &WingOptions::default()).unwrap();
     let mach = 0.5;
-    let flutter = |m: &OutOfPlaneModel| {
-        let sch = |v: f64| Schedule {
-            theta1: p.lock_theta1,
-            phi: p.lock_phi,
-            speed: v,
-            density: RHO,
-            sound_speed: v / mach,
-        };
-        // Scan 200 to 3950 m/s by 50, then bisect on sigma = 0.
-        let growth = |v: f64| critical(m, &sch(v)).re;
-        let vf = first_instability(growth, 200.0, |i| 200.0 + 50.0 * i as f64, 75, 1e-6)
-            .expect("no flutter below 4000 m/s");
-        (vf, critical(m, &sch(vf)).im / (2.0 * PI))
-    };
+    let flutter = |m: &OutOfPlaneModel| deployed_flutter(m, &p, mach);
     let full = OutOfPlaneModel::new(wing.clone(), db.clone()).unwrap();
     let (vf, hz) = flutter(&full);
-    let speeds: Vec<f64> = (0..150).map(|i| 300.0 + i as f64 * 20.0).collect();
-    let pk = analyse(
-        &wing,
-        p.lock_theta1,
-        p.lock_phi,
-        RHO,
-        &speeds,
-        MachRule::Fixed(mach),
-        &WingFlutterOptions {
-            modes: 12,
-            ..Default::default()
-        },
-    )
-    .unwrap()
-    .pk
-    .flutter()
-    .map(|f| (f.speed, f.freq_hz));
+    let pk = deployed_pk(&wing, &p, mach);
     println!(
         "Mach {mach}, rho {RHO}: full state space ({} states) {vf:.1} m/s at {hz:.1} Hz; p-k (12 modes) {pk:?}",
         full.states()
@@ -376,37 +386,11 @@ fn on_the_shipped_database_dropping_the_fast_modes_lags_keeps_flutter_and_output
     assert_eq!((all.states(), four.states()), (80, 44));
     assert_eq!(four.lag_coordinates(), 4);
     let mach = 0.5;
-    let flutter = |m: &OutOfPlaneModel| {
-        let sch = |v: f64| Schedule {
-            theta1: p.lock_theta1,
-            phi: p.lock_phi,
-            speed: v,
-            density: RHO,
-            sound_speed: v / mach,
-        };
-        let growth = |v: f64| critical(m, &sch(v)).re;
-        first_instability(growth, 200.0, |i| 200.0 + 50.0 * i as f64, 75, 1e-6)
-            .expect("no flutter below 4000 m/s")
-    };
-    let (v_all, v_four) = (flutter(&all), flutter(&four));
-    let speeds: Vec<f64> = (0..150).map(|i| 300.0 + i as f64 * 20.0).collect();
-    let pk = analyse(
-        &wing,
-        p.lock_theta1,
-        p.lock_phi,
-        RHO,
-        &speeds,
-        MachRule::Fixed(mach),
-        &WingFlutterOptions {
-            modes: 12,
-            ..Default::default()
-        },
-    )
-    .unwrap()
-    .pk
-    .flutter()
-    .expect("p-k flutters")
-    .speed;
+    let (v_all, v_four) = (
+        deployed_flutter(&all, &p, mach).0,
+        deployed_flutter(&four, &p, mach).0,
+    );
+    let pk = deployed_pk(&wing, &p, mach).expect("p-k flutters").0;
     println!("flutter: all lags {v_all:.2} m/s, 4 modes' lags {v_four:.2} m/s, p-k {pk:.2} m/s");
     assert!((v_four / v_all - 1.0).abs() < 1e-3, "{v_four} vs {v_all}");
     assert!((v_four / pk - 1.0).abs() < 1e-2, "{v_four} vs p-k {pk}");

@@ -399,15 +399,7 @@ pub fn exponential_augmented(a: &DMatrix<f64>, b: &DMatrix<f64>) -> (DMatrix<f64
         std::mem::swap(&mut q, &mut qq);
         corner = c[4 * j];
     }
-    // corner = c_0 = 1: squaring (P, Q, 1) gives (P P, P Q + Q, 1).
-    for _ in 0..s {
-        pp.gemm(1.0, &p, &p, 0.0);
-        qq.copy_from(&q);
-        qq.gemm(1.0, &p, &q, 1.0);
-        std::mem::swap(&mut p, &mut pp);
-        std::mem::swap(&mut q, &mut qq);
-    }
-    (p, q)
+    square(p, q, pp, qq, s)
 }
 
 /// [`exponential_augmented`] takes the structured path when a product by
@@ -537,10 +529,20 @@ fn structured_exponential(
         corner = c[k];
         std::mem::swap(&mut y, &mut next);
     }
-    let mut p = y.rows(0, n).transpose();
-    let mut q = y.rows(n, m).transpose();
-    let (mut pp, mut qq) = (DMatrix::zeros(n, n), DMatrix::zeros(n, m));
-    // corner = c_0 = 1: squaring (P, Q, 1) gives (P P, P Q + Q, 1).
+    let (p, q) = (y.rows(0, n).transpose(), y.rows(n, m).transpose());
+    square(p, q, DMatrix::zeros(n, n), DMatrix::zeros(n, m), s)
+}
+
+/// The s squarings of the augmented exponential's block form: `(P, Q, 1)`
+/// squared is `(P P, P Q + Q, 1)` (`pp`, `qq` work space of P's and Q's
+/// shapes).
+fn square(
+    mut p: DMatrix<f64>,
+    mut q: DMatrix<f64>,
+    mut pp: DMatrix<f64>,
+    mut qq: DMatrix<f64>,
+    s: i32,
+) -> (DMatrix<f64>, DMatrix<f64>) {
     for _ in 0..s {
         pp.gemm(1.0, &p, &p, 0.0);
         qq.copy_from(&q);
@@ -1057,8 +1059,8 @@ mod tests {
     /// sparse A, fewer squarings) against nalgebra's Padé exponential of
     /// the whole augmented matrix, on an 8-coordinate Roger model with 4
     /// lags (40 states, the q'' rows dense, stiff modes to 7.7e3 rad/s) at
-    /// steps from 1e-4 to 2 s (up to 16 squarings), balanced as the FMU
-    /// does; and the choice of degree and squarings on the norms of the
+    /// steps from 1e-4 to 2 s (up to 16 squarings), both of the matrix
+    /// balanced as the FMU balances it; and the choice of degree and squarings on the norms of the
     /// 80-state reduced model at 1 ms.
     #[test]
     fn the_structured_exponential_matches_the_pade_exponential() {
@@ -1094,27 +1096,18 @@ mod tests {
             let mut aug = DMatrix::<f64>::zeros(ns + m, ns + m);
             aug.view_mut((0, 0), (ns, ns)).copy_from(&(&ss.a * h));
             aug.view_mut((0, ns), (ns, m)).copy_from(&(&ss.b * h));
-            let pade = aug.clone().exp();
+            // (In the balanced coordinates, as the FMU exponentiates.)
             let mut balanced = aug.clone();
-            let d = balance(&mut balanced);
+            balance(&mut balanced);
+            let pade = balanced.clone().exp();
             let a = balanced.view((0, 0), (ns, ns)).into_owned();
             let split = RowSplit::new(&a);
             assert!(
                 split.cost() * STRUCTURED_BELOW <= ns * ns,
                 "h {h}: structured"
             );
-            let (mut phi, mut gamma) =
+            let (phi, gamma) =
                 exponential_augmented(&a, &balanced.view((0, ns), (ns, m)).into_owned());
-            for j in 0..ns {
-                for i in 0..ns {
-                    phi[(i, j)] *= d[i] / d[j];
-                }
-            }
-            for j in 0..m {
-                for i in 0..ns {
-                    gamma[(i, j)] *= d[i] / d[ns + j];
-                }
-            }
             let top = pade.amax();
             let e1 = (&phi - pade.view((0, 0), (ns, ns))).amax() / top;
             let e2 = (&gamma - pade.view((0, ns), (ns, m))).amax() / top;
