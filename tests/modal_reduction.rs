@@ -60,6 +60,17 @@ fn critical(m: &OutOfPlaneModel, s: &Schedule) -> Complex64 {
         .unwrap()
 }
 
+/// The shipped database with the default parameters and structure (None
+/// where it is not built: `common::aero_resources`).
+fn shipped() -> Option<(Arc<Database>, Params, WingStructure)> {
+    let dir = common::aero_resources()?;
+    let db =
+        Arc::new(Database::read(&dir.join(foldingwing::timedomain::database::FILE_NAME)).unwrap());
+    let p = Params::default();
+    let wing = WingStructure::new(&p, &WingOptions::default()).unwrap();
+    Some((db, p, wing))
+}
+
 /// The deployed state-space flutter speed of `m` at Mach `mach` held
 /// (the sound speed set to V / mach), density RHO: scanned 200 to 3950
 /// m/s by 50, then bisected on sigma = 0; with the frequency there, Hz.
@@ -297,13 +308,9 @@ fn a_state_of_one_reduction_is_refused_by_another() {
 /// Mach 0.5), for m = 4 to 31.
 #[test]
 fn on_the_shipped_database_the_reduced_flutter_speed_approaches_the_full_one_and_pk() {
-    let Some(dir) = common::aero_resources() else {
+    let Some((db, p, wing)) = shipped() else {
         return;
     };
-    let db =
-        Arc::new(Database::read(&dir.join(foldingwing::timedomain::database::FILE_NAME)).unwrap());
-    let p = Params::default();
-    let wing = WingStructure::new(&p, &WingOptions::default()).unwrap();
     let mach = 0.5;
     let flutter = |m: &OutOfPlaneModel| deployed_flutter(m, &p, mach);
     let full = OutOfPlaneModel::new(wing.clone(), db.clone()).unwrap();
@@ -371,13 +378,9 @@ fn an_out_of_range_mode_count_is_refused_by_name_through_the_c_api() {
 /// - without a reduction it is ignored (248 states).
 #[test]
 fn on_the_shipped_database_dropping_the_fast_modes_lags_keeps_flutter_and_outputs() {
-    let Some(dir) = common::aero_resources() else {
+    let Some((db, p, wing)) = shipped() else {
         return;
     };
-    let db =
-        Arc::new(Database::read(&dir.join(foldingwing::timedomain::database::FILE_NAME)).unwrap());
-    let p = Params::default();
-    let wing = WingStructure::new(&p, &WingOptions::default()).unwrap();
     let all = OutOfPlaneModel::reduced(wing.clone(), db.clone(), 10).unwrap();
     let four = OutOfPlaneModel::reduced(wing.clone(), db.clone(), 10)
         .unwrap()
