@@ -388,6 +388,13 @@ fn on_the_shipped_database_dropping_the_fast_modes_lags_keeps_flutter_and_output
         .unwrap();
     assert_eq!((all.states(), four.states()), (80, 44));
     assert_eq!(four.lag_coordinates(), 4);
+    // (Pruned once: a second pruning is refused, not mislabelled.)
+    let again = OutOfPlaneModel::reduced(wing.clone(), db.clone(), 10)
+        .unwrap()
+        .with_lag_coordinates(4)
+        .unwrap()
+        .with_lag_coordinates(0);
+    assert!(again.is_err());
     let mach = 0.5;
     let (v_all, v_four) = (
         deployed_flutter(&all, &p, mach).0,

@@ -542,7 +542,14 @@ impl FoldingWing {
                 logger.log(LogCategory::All, m)
             })
             .map_err(|e| ModelError::new(e.to_string()))?;
-            let key = (db.hash, self.reduction(), self.lag_modes());
+            // (lag_modes at or above the basis's size keeps every lag, as
+            // 0 does: one model for both.)
+            let basis = self.reduction().0 + self.reduction().1;
+            let key = (
+                db.hash,
+                self.reduction(),
+                normalized_lags(self.lag_modes(), basis.max(1)),
+            );
             let cached = model_cache().lock().unwrap().get(&key).cloned();
             match cached {
                 Some(m) => m,

@@ -353,6 +353,12 @@ impl OutOfPlaneModel {
     /// coordinate: otherwise an error.
     pub fn with_lag_coordinates(mut self, k: usize) -> Result<Self, String> {
         let n = self.database.n;
+        if self.lag_coordinates != 0 {
+            return Err(format!(
+                "the out-of-plane model keeps the lag states of {} coordinates already",
+                self.lag_coordinates
+            ));
+        }
         if k == 0 || k >= n {
             self.lag_coordinates = 0;
             return Ok(self);
@@ -366,7 +372,7 @@ impl OutOfPlaneModel {
         let single = (0..e.nrows()).all(|l| e.row(l).iter().filter(|v| **v != 0.0).count() <= 1);
         if self.database.lags.is_empty() || !single {
             return Err(format!(
-                "aeroelastic.lag_modes = {k} needs a database in Roger's form (each lag state driven by one coordinate); this one is a minimum-state fit"
+                "aeroelastic.lag_modes = {k} needs a database in Roger's form (each lag state driven by one coordinate); this one is in the general (minimum-state) form"
             ));
         }
         let keep: Vec<usize> = (0..e.nrows())

@@ -421,7 +421,8 @@ const MAX_SCALED_NORM: f64 = 4.0;
 /// squarings is below one rounding, as [`squarings`] asks of degree 16,
 /// and whose scaled norm is at most [`MAX_SCALED_NORM`], the one of least
 /// cost (degree times `relative` plus s dense squarings). Degree 16 at
-/// the 1-norm's s (||X / 2^s||_1 <= 1/2) always qualifies.
+/// the 1-norm's s (||X / 2^s||_1 <= 1/2, truncation 2e-20) is the
+/// fallback, as in [`squarings`].
 fn degree_and_squarings(t: &[f64; 5], relative: f64) -> (i32, usize) {
     let by_norm = if t[1] > 0.5 {
         (t[1] / 0.5).log2().ceil() as i32

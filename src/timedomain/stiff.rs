@@ -66,18 +66,19 @@ struct Blocks<'a> {
 
 type Lu = nalgebra::LU<C, nalgebra::Dyn, nalgebra::Dyn>;
 
-/// `m x` (or `m^T x`) for a real m and a complex x.
+/// `m x` (or `m^T x`) for a real m and a complex x (a matrix without
+/// rows, E of a model without lags, gives zeros: its columns are empty).
 fn mv(m: &DMatrix<f64>, x: &[C], transpose: bool) -> Vec<C> {
     let rows = m.nrows();
-    let columns = m.as_slice().chunks_exact(rows.max(1)).take(m.ncols());
+    let column = |j: usize| &m.as_slice()[j * rows..(j + 1) * rows];
     if transpose {
-        columns
-            .map(|col| col.iter().zip(x).map(|(a, x)| x * a).sum())
+        (0..m.ncols())
+            .map(|j| column(j).iter().zip(x).map(|(a, x)| x * a).sum())
             .collect()
     } else {
         let mut y = vec![C::new(0.0, 0.0); rows];
-        for (col, &xj) in columns.zip(x) {
-            for (y, a) in y.iter_mut().zip(col) {
+        for (j, &xj) in x.iter().enumerate().take(m.ncols()) {
+            for (y, a) in y.iter_mut().zip(column(j)) {
                 *y += xj * a;
             }
         }
@@ -352,6 +353,34 @@ mod tests {
     /// independent path), and their vectors against their definitions:
     /// A y = lambda y, z^T A = lambda z^T, z^T y = 1, and z^T of one pair
     /// orthogonal to the other pairs' y.
+    #[test]
+    fn a_model_without_lags_has_its_stiff_pairs_too() {
+        let (_, st) = model(300.0);
+        let n = st.mass.nrows();
+        let aero = RationalAero {
+            a0: DMatrix::from_fn(n, n, |i, j| 0.3 * ((i * 3 + j) as f64).cos()),
+            a1: DMatrix::from_fn(n, n, |i, j| 0.2 * ((i * 3 + j) as f64 + 0.5).cos()),
+            a2: DMatrix::zeros(n, n),
+            d: DMatrix::zeros(n, 0),
+            e: DMatrix::zeros(0, n),
+            roots: Vec::new(),
+        };
+        let ss = assemble_rational(&st, &aero, 0.05, 300.0, 1.2);
+        assert_eq!(ss.len(), 2 * n);
+        let pairs = stiff_pairs(&ss, &st, 1e-3, 1.5);
+        assert!(!pairs.is_empty());
+        let mut balanced = ss.a.clone();
+        crate::timedomain::statespace::balance(&mut balanced);
+        let eig = balanced.complex_eigenvalues();
+        for p in &pairs {
+            let nearest = eig
+                .iter()
+                .map(|e| (e - p.lambda).norm())
+                .fold(f64::INFINITY, f64::min);
+            assert!(nearest < 1e-10 * p.lambda.norm(), "{}", p.lambda);
+        }
+    }
+
     #[test]
     fn the_stiff_pairs_are_eigenpairs_of_a() {
         let (ss, st) = model(300.0);
