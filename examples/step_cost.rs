@@ -6,7 +6,7 @@
 //! ```sh
 //! cargo run --release --example step_cost -- build/resources/aero.db \
 //!     [aeroelastic.modes: 10] [schedule tolerance: 0.3] [orders: 4,5] \
-//!     [steps: 1500] [runs: 5]
+//!     [steps: 1500] [runs: 5] [aeroelastic.lag_modes: 0]
 //! ```
 //!
 //! A tolerance large enough that no step is discretized anew (0.3 for the
@@ -69,12 +69,14 @@ fn run(
     tolerance: f64,
     order: i32,
     steps: usize,
+    lag_modes: i32,
 ) -> Result<(f64, u64, f64), String> {
     let mut m = FoldingWing::instantiate(&InstantiateContext::default())
         .map_err(|e| format!("{e:?}"))?
         .with_model(mdl.clone());
     m.set_integer(vr::AEROELASTIC_MODES, modes);
     m.set_integer(vr::CORRECTION_ORDER, order);
+    m.set_integer(vr::AEROELASTIC_LAG_MODES, lag_modes);
     m.set_real(vr::V, 250.0);
     m.set_real(vr::RHO, 1.1);
     m.set_real(vr::ALPHA, 0.02);
@@ -141,18 +143,19 @@ fn main() -> Result<(), String> {
         .collect::<Result<_, _>>()?;
     let steps: usize = arg(5, "1500").parse().map_err(|e| format!("steps: {e}"))?;
     let runs: usize = arg(6, "5").parse().map_err(|e| format!("runs: {e}"))?;
+    let lag_modes: i32 = arg(7, "0").parse().map_err(|e| format!("lag_modes: {e}"))?;
     let db = Database::read(std::path::Path::new(&path)).map_err(|e| e.to_string())?;
     let st = WingStructure::new(&Params::default(), &WingOptions::default())
         .map_err(|e| e.to_string())?;
     let mdl = Arc::new(OutOfPlaneModel::new(st, Arc::new(db))?);
     println!(
-        "aeroelastic.modes {modes}, schedule tolerance {tolerance}, {steps} steps of 1 ms, fastest of {runs} runs"
+        "aeroelastic.modes {modes}, lag_modes {lag_modes}, schedule tolerance {tolerance}, {steps} steps of 1 ms, fastest of {runs} runs"
     );
     for &order in &orders {
         let mut best = f64::INFINITY;
         let (mut exps, mut allocs) = (0, 0.0);
         for _ in 0..runs.max(1) {
-            let (us, e, a) = run(&mdl, modes, tolerance, order, steps)?;
+            let (us, e, a) = run(&mdl, modes, tolerance, order, steps, lag_modes)?;
             best = best.min(us);
             (exps, allocs) = (e, a);
         }

@@ -33,10 +33,15 @@ const ITERATIONS: usize = 8;
 /// |y|)` and the same of z^T, are below this (ample: the pairs' coupling
 /// to the rest, of first order in the schedule's move, is left out, and
 /// the step is exact at the cached schedule whatever the vectors; the
-/// two-sided Rayleigh quotient is good to about the residuals' product).
-/// On the shipped model the first solve from the undamped mode leaves
-/// 1e-4 to 5e-2, the second 1e-9 to 1e-6, the third 1e-16.
-const CONVERGED: f64 = 1e-6;
+/// two-sided Rayleigh quotient is good to about the residuals' product,
+/// 1e-11 here). On the shipped model the first solve from the starts of
+/// [`stiff_pairs`] (their Rayleigh quotient the shift) leaves 2e-6 to
+/// 7e-6 at m = 10 and a median of 2.3e-6 (at most 1.4e-3) on the full
+/// model, the second 1e-15: with 1e-5 most pairs take one solve instead
+/// of two, and the corrected steps' outputs (V and rho every 1 ms step,
+/// tolerances 0.02 and 0.03, m = 10 and the full model) agree with those
+/// of 1e-6 to three digits of their difference to the exact schedule.
+const CONVERGED: f64 = 1e-5;
 
 /// An eigenvalue of A (Im > 0) with its right eigenvector `right` and the
 /// left one `left` (`left^T A = lambda left^T`), scaled so that
@@ -223,11 +228,9 @@ impl<'a> Blocks<'a> {
         Some(z)
     }
 
-    /// The eigenpair nearest the shift `sigma`, from the right start `y`:
-    /// None unless converged ([`CONVERGED`]).
-    fn refine(&self, mut sigma: C, y: Vec<C>) -> Option<Pair> {
-        let mut z: Vec<C> = y.iter().map(|v| v.conj()).collect();
-        let mut y = y;
+    /// The eigenpair nearest the shift `sigma`, from the right start `y`
+    /// and the left one `z`: None unless converged ([`CONVERGED`]).
+    fn refine(&self, mut sigma: C, mut y: Vec<C>, mut z: Vec<C>) -> Option<Pair> {
         for _ in 0..ITERATIONS {
             let s = self.reduced(sigma);
             let lu = s.clone().lu();
@@ -292,10 +295,38 @@ pub fn stiff_pairs(ss: &StateSpace, st: &Structure, h: f64, turn: f64) -> Vec<Pa
             let e: C = (0..n).map(|k| y[n + k] * ss.a[(o, n + k)]).sum();
             y[o] = e / (sigma - blocks.lambda(l));
         }
-        let Some(y) = normalized(y) else {
+        // The left start continues the undamped mode's left vector the
+        // same way (z^T A = lambda z^T by A's block columns: z_q' = M phi,
+        // z_q = A_qq^T z_q' / sigma, z_L = (sigma - Lambda)^-1 A_qL^T z_q').
+        let mut z = vec![C::new(0.0, 0.0); ss.len()];
+        for i in 0..n {
+            z[n + i] = (0..n)
+                .map(|k| C::new(st.mass[(i, k)] * shapes[(k, j)], 0.0))
+                .sum();
+        }
+        for i in 0..n {
+            z[i] = (0..n).map(|k| z[n + k] * ss.a[(n + k, i)]).sum::<C>() / sigma;
+        }
+        for l in 0..blocks.nl {
+            let o = 2 * n + l;
+            let e: C = (0..n).map(|k| z[n + k] * ss.a[(n + k, o)]).sum();
+            z[o] = e / (sigma - blocks.lambda(l));
+        }
+        let (Some(y), Some(z)) = (normalized(y), normalized(z)) else {
             continue;
         };
-        let Some(p) = blocks.refine(sigma, y) else {
+        // The first shift: the starts' two-sided Rayleigh quotient, the
+        // eigenvalue to first order in the damping and the air forces
+        // (from i omega, the first solve left residuals of 2e-4 and 2e-2
+        // on the shipped model, and a second solve was needed).
+        let zy = dot(&z, &y);
+        let rq = dot(&z, &blocks.apply(&y)) / zy;
+        let sigma = if rq.is_finite() && zy.norm() > 0.0 {
+            rq
+        } else {
+            sigma
+        };
+        let Some(p) = blocks.refine(sigma, y, z) else {
             continue;
         };
         let distinct = pairs
@@ -349,10 +380,28 @@ mod tests {
         (assemble_rational(&st, &aero, 0.05, v, 1.2), st)
     }
 
-    /// The pairs against A's eigenvalues from nalgebra's Schur form (an
-    /// independent path), and their vectors against their definitions:
-    /// A y = lambda y, z^T A = lambda z^T, z^T y = 1, and z^T of one pair
-    /// orthogonal to the other pairs' y.
+    /// Each pair's lambda within 1e-10 of one of A's eigenvalues from
+    /// nalgebra's Schur form (an independent path; balanced: the rates'
+    /// rows are 1e4 times the coordinates').
+    fn assert_eigenvalues_of_a(ss: &StateSpace, pairs: &[Pair]) {
+        let mut balanced = ss.a.clone();
+        crate::timedomain::statespace::balance(&mut balanced);
+        let eig = balanced.complex_eigenvalues();
+        for p in pairs {
+            let nearest = eig
+                .iter()
+                .map(|e| (e - p.lambda).norm())
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                nearest < 1e-10 * p.lambda.norm(),
+                "{} from {nearest:.1e}",
+                p.lambda
+            );
+        }
+    }
+
+    /// A model without lag states (E is 0 x n) has its stiff pairs, A's
+    /// eigenvalues (order 5 once indexed out of bounds there).
     #[test]
     fn a_model_without_lags_has_its_stiff_pairs_too() {
         let (_, st) = model(300.0);
@@ -369,18 +418,13 @@ mod tests {
         assert_eq!(ss.len(), 2 * n);
         let pairs = stiff_pairs(&ss, &st, 1e-3, 1.5);
         assert!(!pairs.is_empty());
-        let mut balanced = ss.a.clone();
-        crate::timedomain::statespace::balance(&mut balanced);
-        let eig = balanced.complex_eigenvalues();
-        for p in &pairs {
-            let nearest = eig
-                .iter()
-                .map(|e| (e - p.lambda).norm())
-                .fold(f64::INFINITY, f64::min);
-            assert!(nearest < 1e-10 * p.lambda.norm(), "{}", p.lambda);
-        }
+        assert_eigenvalues_of_a(&ss, &pairs);
     }
 
+    /// The pairs against A's eigenvalues from nalgebra's Schur form (an
+    /// independent path), and their vectors against their definitions:
+    /// A y = lambda y, z^T A = lambda z^T, z^T y = 1, and z^T of one pair
+    /// orthogonal to the other pairs' y.
     #[test]
     fn the_stiff_pairs_are_eigenpairs_of_a() {
         let (ss, st) = model(300.0);
@@ -392,20 +436,8 @@ mod tests {
             "{:?}",
             pairs.iter().map(|p| p.lambda).collect::<Vec<_>>()
         );
-        // (Balanced: the rates' rows are 1e4 times the coordinates'.)
-        let mut balanced = ss.a.clone();
-        crate::timedomain::statespace::balance(&mut balanced);
-        let eig = balanced.complex_eigenvalues();
+        assert_eigenvalues_of_a(&ss, &pairs);
         for p in &pairs {
-            let nearest = eig
-                .iter()
-                .map(|e| (e - p.lambda).norm())
-                .fold(f64::INFINITY, f64::min);
-            assert!(
-                nearest < 1e-10 * p.lambda.norm(),
-                "{} from {nearest:.1e}",
-                p.lambda
-            );
             let b = Blocks::new(&ss);
             let ay = b.apply(&p.right);
             let r: Vec<C> = ay
@@ -421,11 +453,21 @@ mod tests {
             let d: Vec<C> = dense.iter().zip(&ay).map(|(a, b)| a - b).collect();
             assert!(norm(&d) < 1e-12 * norm(&dense));
             assert!((dot(&p.left, &p.right) - 1.0).norm() < 1e-12);
+            // Left and right vectors of distinct eigenvalues are
+            // orthogonal to the residuals: with |z| = |y| = 1 and
+            // residuals r, (lambda_p - lambda_q) z_p^T y_q = O(r |lambda|),
+            // so |z_p^T y_q| <= 2 CONVERGED |lambda_p| / |lambda_p -
+            // lambda_q| before z's scaling by 1 / z_p^T y_p (the same for
+            // the conjugate pairs' y).
             for q in &pairs {
                 if q.lambda != p.lambda {
-                    assert!(dot(&p.left, &q.right).norm() < 1e-9);
+                    let zy = norm(&p.left).recip();
+                    let bound = |mu: C| 2.0 * CONVERGED * p.lambda.norm() / (p.lambda - mu).norm();
                     let c: Vec<C> = q.right.iter().map(|v| v.conj()).collect();
-                    assert!(dot(&p.left, &c).norm() < 1e-9);
+                    for (y, mu) in [(&q.right, q.lambda), (&c, q.lambda.conj())] {
+                        let o = dot(&p.left, y).norm() * zy / norm(y);
+                        assert!(o < bound(mu), "{o:.1e} against {:.1e}", bound(mu));
+                    }
                 }
             }
         }
