@@ -149,14 +149,59 @@ pub fn balance(x: &mut DMatrix<f64>) -> Vec<f64> {
     // only its ratio to the other, to a power of two, matters).
     let xt = x.transpose();
     let mut dinv = vec![1.0f64; n];
+    // (Built for AVX2 where the CPU has it, checked at run time: the same
+    // operations in the same order, no fused multiply-adds, so the same
+    // bits; the sums of the baseline x86-64 build run two lanes wide.)
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has the feature the function is built for.
+            unsafe { balance_sweeps_avx2(x, &xt, &mut d, &mut dinv) };
+        } else {
+            balance_sweeps(x, &xt, &mut d, &mut dinv, abs_dot);
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    balance_sweeps(x, &xt, &mut d, &mut dinv, abs_dot);
+    for j in 0..n {
+        for i in 0..n {
+            x[(i, j)] = x[(i, j)] * dinv[i] * d[j];
+        }
+    }
+    d
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn balance_sweeps_avx2(
+    x: &DMatrix<f64>,
+    xt: &DMatrix<f64>,
+    d: &mut [f64],
+    dinv: &mut [f64],
+) {
+    balance_sweeps(x, xt, d, dinv, |v, w| abs_dot_avx2(v, w));
+}
+
+/// [`balance`]'s sweeps: D (`d`, its inverse `dinv`) from X and its
+/// transpose `xt`, X not written; `abs_dot` is [`abs_dot`] or its AVX2
+/// build (the same bits).
+#[inline(always)]
+fn balance_sweeps(
+    x: &DMatrix<f64>,
+    xt: &DMatrix<f64>,
+    d: &mut [f64],
+    dinv: &mut [f64],
+    abs_dot: impl Fn(&[f64], &[f64]) -> f64,
+) {
+    let n = x.nrows();
     let weighted = |v: &[f64], w: &[f64], i: usize| {
         abs_dot(&v[..i], &w[..i]) + abs_dot(&v[i + 1..], &w[i + 1..])
     };
     for _ in 0..20 {
         let mut done = true;
         for i in 0..n {
-            let c = weighted(x.column(i).as_slice(), &dinv, i) * d[i];
-            let r = weighted(xt.column(i).as_slice(), &d, i) * dinv[i];
+            let c = weighted(x.column(i).as_slice(), dinv, i) * d[i];
+            let r = weighted(xt.column(i).as_slice(), d, i) * dinv[i];
             // (Not finite: the loops below would not end on two infinities.)
             if c == 0.0 || r == 0.0 || !(c + r).is_finite() {
                 continue;
@@ -184,15 +229,43 @@ pub fn balance(x: &mut DMatrix<f64>) -> Vec<f64> {
             break;
         }
     }
-    for j in 0..n {
-        for i in 0..n {
-            x[(i, j)] = x[(i, j)] * dinv[i] * d[j];
-        }
+}
+
+/// [`abs_dot`] four lanes wide: lane k holds the partial sum of the
+/// entries k mod 4, each `acc + |v| * w` rounded twice as there (no fused
+/// multiply-add), so the same bits.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+fn abs_dot_avx2(v: &[f64], w: &[f64]) -> f64 {
+    use std::arch::x86_64::*;
+    assert_eq!(v.len(), w.len(), "abs_dot: lengths");
+    let chunks = v.len() / 4;
+    let sign = _mm256_set1_pd(-0.0);
+    let mut acc = _mm256_setzero_pd();
+    for c in 0..chunks {
+        // SAFETY: 4 c + 4 <= len of both slices.
+        let (a, b) = unsafe {
+            (
+                _mm256_loadu_pd(v.as_ptr().add(4 * c)),
+                _mm256_loadu_pd(w.as_ptr().add(4 * c)),
+            )
+        };
+        acc = _mm256_add_pd(acc, _mm256_mul_pd(_mm256_andnot_pd(sign, a), b));
     }
-    d
+    let mut lanes = [0.0f64; 4];
+    // SAFETY: four f64 into an array of four.
+    unsafe { _mm256_storeu_pd(lanes.as_mut_ptr(), acc) };
+    let rest: f64 = v[4 * chunks..]
+        .iter()
+        .zip(&w[4 * chunks..])
+        .map(|(v, w)| v.abs() * w)
+        .sum();
+    (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) + rest
 }
 
 /// `sum_k |v_k| w_k` in four interleaved partial sums.
+#[inline(always)]
 fn abs_dot(v: &[f64], w: &[f64]) -> f64 {
     let mut acc = [0.0f64; 4];
     let (cv, cw) = (v.chunks_exact(4), w.chunks_exact(4));
@@ -513,17 +586,16 @@ fn structured_exponential(
         y[(i, i)] = c[degree];
     }
     let mut corner = c[degree];
+    // B's rows contiguous (column j of B^T), for Q's rows of Y's columns.
+    let bt = b.transpose();
+    let bt = bt.as_slice();
     for k in (0..degree).rev() {
         split.mul_t(alpha, &y, &mut next, &mut work);
         let f = alpha * corner;
-        for j in 0..n {
-            next[(j, j)] += c[k];
-            for (v, w) in next
-                .column_mut(j)
-                .rows_mut(n, m)
-                .iter_mut()
-                .zip(b.row(j).iter())
-            {
+        let stack = next.as_mut_slice();
+        for (j, column) in stack.chunks_exact_mut(n + m).enumerate() {
+            column[j] += c[k];
+            for (v, w) in column[n..].iter_mut().zip(&bt[j * m..(j + 1) * m]) {
                 *v += f * w;
             }
         }
