@@ -1,7 +1,7 @@
 //! The out-of-plane steps allocate nothing on their hot path: once an
 //! instance has its discretization, a step served within the schedule
-//! tolerance (corrected to the current V and rho, correction orders 4 and
-//! 5) and the outputs read after it take no memory from the heap, nor does
+//! tolerance (corrected to the current V and rho, correction orders 4, 5
+//! and 6) and the outputs read after it take no memory from the heap, nor does
 //! the modal step with constant inputs. Counted by this test binary's
 //! allocator, per thread (the tests run side by side).
 //!
@@ -145,7 +145,7 @@ fn no_allocation_on_the_hot_path(mdl: &Arc<OutOfPlaneModel>, modes: i32, min_pai
             1.1 * (1.0 - 0.05 * s),
         )
     };
-    for order in [4, 5] {
+    for order in [4, 5, 6] {
         let (mut m, t) = deployed(mdl, modes, order);
         // Warm: the discretization and the work spaces' first sizes.
         let (t, _, _) = steps(&mut m, t, (0..5).map(manoeuvre));

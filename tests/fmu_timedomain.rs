@@ -1068,7 +1068,7 @@ fn a_jump_from_held_inputs_is_discretized_at_the_new_schedule() {
 /// 2.2e-7, alpha1 4.0e-7 against 4.3e-6 of their largest.
 #[test]
 fn the_stiff_pairs_exponentiated_follow_the_exact_exponential_closer_than_the_cubic() {
-    use foldingwing::timedomain::outofplane::{OutOfPlane, CUBIC, STIFF};
+    use foldingwing::timedomain::outofplane::{OutOfPlane, CUBIC, ITERATED, STIFF};
     let Some(m) = reduced_shipped(10) else {
         return;
     };
@@ -1105,10 +1105,95 @@ fn the_stiff_pairs_exponentiated_follow_the_exact_exponential_closer_than_the_cu
         "{stiff:?} {cubic:?}"
     );
     assert!(stiff.iter().all(|&e| e < 1e-6), "{stiff:?}");
+    // Order ITERATED (the cubic passed again through its corrected end
+    // point): closer again at 0.03, and at 0.1 (one discretization for
+    // the whole run, V moving by 8 %) within what order 5 gives at 0.03.
+    let iterated = error(&run(0.03, ITERATED));
+    let wide = error(&run(0.1, ITERATED));
+    println!(
+        "tip, lift, alpha1: iterated {:.1e} {:.1e} {:.1e}, at 0.1 {:.1e} {:.1e} {:.1e}",
+        iterated[0], iterated[1], iterated[2], wide[0], wide[1], wide[2]
+    );
+    for k in 0..3 {
+        assert!(iterated[k] < stiff[k], "{iterated:?} {stiff:?}");
+        assert!(wide[k] < 1.1 * stiff[k], "{wide:?} {stiff:?}");
+    }
+}
+
+/// Through the FMU on the shipped database (m = 10, lag_modes 4): the
+/// deployment by the built-in charge, then V and rho at every 1 ms step
+/// (`bench_fmu`'s manoeuvre) while the deployment's transient decays,
+/// against the same instance's exact schedule (tolerance 1e-12, V moved
+/// by one part in 2^52 every other step: every step discretized at its
+/// own schedule, an independent path), 300 steps, every output every
+/// step. At tolerance 0.03 order 5 leaves alpha1 and root.force_z above
+/// 1e-6 of their largest (measured 2.3e-6, 1.4e-6); order ITERATED has
+/// every output within 1e-6 (measured 5.3e-7 at most but root.force_z's
+/// 8.3e-7), each closer than order 5, alpha1 four times.
+#[test]
+fn after_the_deployment_the_iterated_cubic_keeps_every_output_within_1e_6_of_the_exact_schedule() {
+    let Some(m) = shipped_model() else {
+        return;
+    };
+    let m = Arc::new(m);
+    let outputs = [
+        vr::ALPHA1,
+        vr::TIP_DEFLECTION,
+        vr::AERO_LIFT,
+        vr::ROOT_FORCE_Z,
+        vr::ROOT_MOMENT_X,
+    ];
+    let run = |tolerance: f64, order: i32| -> Vec<Vec<f64>> {
+        let mut f = FoldingWing::instantiate(&InstantiateContext::default())
+            .unwrap()
+            .with_model(m.clone());
+        f.set_integer(vr::AEROELASTIC_MODES, 10);
+        f.set_integer(vr::AEROELASTIC_LAG_MODES, 4);
+        f.set_integer(vr::CORRECTION_ORDER, order);
+        for (r, v) in [(vr::V, 250.0), (vr::RHO, 1.1), (vr::ALPHA, 0.02)] {
+            f.set_real(r, v);
+        }
+        f.set_real(vr::SCHEDULE_TOLERANCE, tolerance);
+        f.exit_initialization(&mut VecLogger::default()).unwrap();
+        let mut t = 0.0;
+        for h in [5e-3; 39].into_iter().chain([1e-3; 5]) {
+            f.do_step(t, h, &mut VecLogger::default()).unwrap();
+            t += h;
+        }
+        (0..300)
+            .map(|i| {
+                let s = i as f64 * 1e-3;
+                let v = 250.0 + 20.0 * (4.0 * PI * s).sin();
+                let exact = tolerance < 1e-9 && i % 2 == 1;
+                f.set_real(vr::V, if exact { v * (1.0 + f64::EPSILON) } else { v });
+                f.set_real(vr::RHO, 1.1 * (1.0 - 0.05 * s));
+                f.do_step(t + s, 1e-3, &mut VecLogger::default()).unwrap();
+                outputs.iter().map(|&r| f.get_real(r)).collect()
+            })
+            .collect()
+    };
+    let exact = run(1e-12, 6);
+    let error = |y: &[Vec<f64>]| -> Vec<f64> {
+        (0..outputs.len())
+            .map(|k| {
+                let column = |y: &[Vec<f64>]| y.iter().map(|r| r[k]).collect::<Vec<_>>();
+                relative_error(&column(y), &column(&exact))
+            })
+            .collect()
+    };
+    let (five, six) = (error(&run(0.03, 5)), error(&run(0.03, 6)));
+    println!("order 5 {five:?}, order 6 {six:?}");
+    assert!(five[0] > 1e-6, "{five:?}");
+    assert!(six.iter().all(|&e| e < 1e-6), "{six:?}");
+    assert!(
+        six.iter().zip(&five).all(|(s, f)| s < f),
+        "{six:?} {five:?}"
+    );
+    assert!(six[0] < 0.25 * five[0], "{six:?} {five:?}");
 }
 
 /// `aeroelastic.correction_order` through the FMU (the coarse model, the
-/// default tolerance): 5 by default; 4 is kept in the state (a restored
+/// default tolerance): 6 by default; 4 is kept in the state (a restored
 /// instance reports it and continues bit for bit, V and rho changing at
 /// every step), and a change drops the cached step (the next one is
 /// discretized at the new order, as a restored state would be).
@@ -1116,7 +1201,7 @@ fn the_stiff_pairs_exponentiated_follow_the_exact_exponential_closer_than_the_cu
 fn the_correction_order_is_kept_in_the_state_and_a_change_rediscretizes() {
     let p = Params::default();
     let mut m = deployed(&p);
-    assert_eq!(m.get_integer(vr::CORRECTION_ORDER), 5);
+    assert_eq!(m.get_integer(vr::CORRECTION_ORDER), 6);
     let h = 1e-3;
     let inputs = |m: &mut FoldingWing, i: usize| {
         let t = i as f64 * h;

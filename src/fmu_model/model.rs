@@ -180,7 +180,7 @@ pub struct FoldingWing {
     lag_modes: u32,
     /// `aeroelastic.deployment_step`: 0 to 3.
     deployment_step: u8,
-    /// `aeroelastic.correction_order`: 0 to 5 (`OutOfPlane::order`).
+    /// `aeroelastic.correction_order`: 0 to 6 (`OutOfPlane::order`).
     correction_order: u8,
     given: Option<Given>,
     /// The out-of-plane motion, when the aeroelastic model runs.
@@ -963,8 +963,8 @@ impl Fmi2Model for FoldingWing {
             // (The table's range, 0 to 2, is checked before.)
             self.deployment_step = value.clamp(0, 3) as u8;
         } else if r == vr::CORRECTION_ORDER {
-            // (The table's range, 0 to 5, is checked before.)
-            let order = value.clamp(0, 5) as u8;
+            // (The table's range, 0 to 6, is checked before.)
+            let order = value.clamp(0, 6) as u8;
             if let Some(oop) = self
                 .out_of_plane
                 .as_mut()
@@ -1290,7 +1290,7 @@ impl Fmi2Model for FoldingWing {
             _ => return Err(bad("values out of range")),
         };
         restored.correction_order = match r.take::<1>().ok_or_else(|| bad("truncated"))? {
-            [o @ 0..=5] => o,
+            [o @ 0..=6] => o,
             _ => return Err(bad("values out of range")),
         };
         if restored.modes > variables::MAX_MODES as u32

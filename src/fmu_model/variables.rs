@@ -150,12 +150,14 @@ pub const DEPLOYMENT_STEP: i32 = 3;
 
 /// Start value of `aeroelastic.correction_order`, how a step served within
 /// the schedule tolerance is corrected to the current schedule
-/// (`OutOfPlane::order`, docs/timedomain.md "Stiff pairs"): 5, the state
-/// cubic over the step with the stiff pairs' free motion exponentiated at
-/// the current schedule (through the FMU at 0.02 or 0.03 both faster and
-/// closer than order 4 at 0.02: README, "Stiff pairs"). The library's
-/// `OutOfPlane::new` keeps 4.
-pub const CORRECTION_ORDER: i32 = crate::timedomain::outofplane::STIFF as i32;
+/// (`OutOfPlane::order`, docs/timedomain.md "The cubic iterated"): 6, the
+/// state cubic over the step with the stiff pairs' free motion
+/// exponentiated at the current schedule (order 5), the cubic passed a
+/// second time through its corrected end point (after the deployment, V
+/// and rho every step, at the default tolerance every output within 1e-6
+/// of the exact schedule where order 5 left alpha1 at 2.3e-6). The
+/// library's `OutOfPlane::new` keeps 4.
+pub const CORRECTION_ORDER: i32 = crate::timedomain::outofplane::ITERATED as i32;
 
 /// Largest `aeroelastic.modes`: the structure's coordinates (31 with the
 /// default structural options).
@@ -402,8 +404,8 @@ static VARIABLES: [Variable; 90] = {
             "with aeroelastic.modes > 0: keeps the aerodynamic lag states (Roger's, 6 per mode) of the lowest this many modes of the reduction's basis only, the faster modes' lags dropped with their lag forces (their quasi-steady A0, A1, A2 forces stay, so the forces stay exact at zero frequency); those modes lie above the fitted reduced frequencies (k = omega b / V of 1 to 3 for the six of 946 to 2465 Hz at m = 10 and 250 m/s, against the fit's 0.5), where the lag terms are the fit's extrapolation. 0 (the default), or at least the basis's size, keeps all; ignored with aeroelastic.modes = 0. Measured on the shipped database at m = 10: 4 keeps 44 of the 80 states, the deployed flutter speed unchanged (649.74 m/s, p-k 649.69) and the outputs within 4.3e-5 of all lags' (V and rho every step); through the C API 1.5 to 1.7 times faster with V and rho every step (at tolerance 0.02 60x, every output within 4.6e-7 of the same model's exact-schedule reference) and 1.7 to 2.7 times during the deployment (README, Lag states of the fast modes)"),
         integer_parameter("aeroelastic.deployment_step", vr::DEPLOYMENT_STEP, DEPLOYMENT_STEP, 0, 3,
             "the out-of-plane step while the wing opens (the configuration moving within the step): 3 (the default) exponential time differencing about the matrices of the step's end configuration, the moving matrices and forcing interpolated quadratically over the step (through its middle, the configuration there from the deployment); 1 the same interpolated linearly; both leave the stiff modes in equilibrium with the end's matrices, where the outputs are read; 0 the matrices frozen at the mean of the step's end configurations (as before: root loads some 20 times further off at 1 ms); 2 the fourth-order commutator-free Magnus step on the step's two Gauss points (two exponentials per step; fourth order where the modes are resolved, the stiff ones as with 0); steps without motion of the configuration are the same with all four (docs/timedomain.md)"),
-        integer_parameter("aeroelastic.correction_order", vr::CORRECTION_ORDER, CORRECTION_ORDER, 0, 5,
-            "how a step served within aeroelastic.schedule_tolerance is corrected to the current schedule (exponential time differencing about the cached matrices): 5 (the default) the state cubic over the step (its value and rate at both ends, the rates from the current matrices), with the stiff structural pairs (turning more than 4 rad per step) taken out of the cubic and their free motion exponentiated at the current schedule (their eigenvalues shifted by the schedule's move; the pairs found at each new discretization by inverse iteration from the normal modes): on the shipped model with V and rho every step at the default tolerance, alpha1 some 4 to 7 times and root.force_z 1.6 to 2 times closer to the exact-schedule reference than with 4, at about the same CPU time on the full model (README, Stiff pairs); at tolerance 0.02 every output within 4e-7; 4 the cubic alone; 2 and 3 the state linear over the step (ETD2RK); 1 exponential Euler; 0 none (the cached matrices frozen, the steady forces the current schedule's) (docs/timedomain.md)"),
+        integer_parameter("aeroelastic.correction_order", vr::CORRECTION_ORDER, CORRECTION_ORDER, 0, 6,
+            "how a step served within aeroelastic.schedule_tolerance is corrected to the current schedule (exponential time differencing about the cached matrices): 6 (the default) as 5, the cubic then passed a second time, through the first pass's corrected end point instead of the exponential Euler prediction: on the shipped model (m = 10, V and rho every step after the deployment) every output within 1e-6 of the exact-schedule reference at the default tolerance (order 5: alpha1 2.3e-6) and within about 1e-6 at tolerance 0.1, for some 25 % more CPU time per corrected step (README, The cubic iterated); 5 the state cubic over the step (its value and rate at both ends, the rates from the current matrices), with the stiff structural pairs (turning more than 4 rad per step) taken out of the cubic and their free motion exponentiated at the current schedule (their eigenvalues shifted by the schedule's move; the pairs found at each new discretization by inverse iteration from the normal modes): alpha1 some 4 to 7 times and root.force_z 1.6 to 2 times closer than with 4; 4 the cubic alone; 2 and 3 the state linear over the step (ETD2RK); 1 exponential Euler; 0 none (the cached matrices frozen, the steady forces the current schedule's) (docs/timedomain.md)"),
         // ---- outputs -------------------------------------------------------
         output("theta1", vr::THETA1, 0.0, "rad", "inner wing angle about the root pin, from +x toward +y"),
         output("theta2", vr::THETA2, 0.0, "rad", "theta1 - phi (the paper's absolute outer angle, up to the sense of phi)"),

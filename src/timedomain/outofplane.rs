@@ -1419,6 +1419,16 @@ pub const CUBIC: u8 = 4;
 /// ([`StiffPairs`]).
 pub const STIFF: u8 = 5;
 
+/// The order of [`OutOfPlane::order`] that passes [`STIFF`]'s cubic
+/// twice: first through the exponential Euler prediction a of x(h), then
+/// through the first pass's corrected end point instead of a (the rates
+/// at the end from it too), the corrected step being the second pass's.
+/// The first pass's end is right to second order in the schedule's move
+/// where a is right to first, so the cubic's ends, and with them the
+/// terms in dA, gain an order (docs/timedomain.md, "The cubic iterated").
+/// A third pass changes the third digit of the error only.
+pub const ITERATED: u8 = 6;
+
 /// A pair of A0 is stiff, for [`StiffPairs`], when its |lambda| h exceeds
 /// this (found by [`super::stiff::stiff_pairs`]: inverse iteration from
 /// the structure's normal modes with omega h above 0.75 of it).
@@ -1668,15 +1678,21 @@ impl CubicWork {
     }
 }
 
-/// `out = A x + B g` at the schedule of `at`, without forming A: the rows
+/// `out = A x + B g` (g = 0 when None) at the schedule of `at`, without forming A: the rows
 /// of q (q'), of q'' ([`Accel::apply`]) and of the lags (`E q' + (r V / b)
 /// x_L`, [`assemble_rational`]).
-fn rate(at: &Accel, e: &DMatrix<f64>, x: &DVector<f64>, g: &DVector<f64>, w: &mut CubicWork) {
+fn rate(
+    at: &Accel,
+    e: &DMatrix<f64>,
+    x: &DVector<f64>,
+    g: Option<&DVector<f64>>,
+    w: &mut CubicWork,
+) {
     let n = at.rows_t.ncols();
     let nl = at.lag.len();
     let out = &mut w.coef;
     out.rows_mut(0, n).copy_from(&x.rows(n, n));
-    at.apply(x, Some(g), &mut w.qa);
+    at.apply(x, g, &mut w.qa);
     out.rows_mut(n, n).copy_from(&w.qa);
     let o = &mut out.as_mut_slice()[2 * n..];
     gemv(o, 1.0, e, &x.as_slice()[n..2 * n], false);
@@ -1712,9 +1728,9 @@ fn cubic_correction(
     w: &mut CubicWork,
     hn: &mut Horner,
 ) {
-    rate(at, e, x, g, w);
+    rate(at, e, x, Some(g), w);
     std::mem::swap(&mut w.rate0, &mut w.coef);
-    rate(at, e, a, g, w);
+    rate(at, e, a, Some(g), w);
     std::mem::swap(&mut w.rate1, &mut w.coef);
     let terms: [(usize, [f64; 4]); 3] = [
         // (k of J_k, coefficients of (x, a, h x'(0), h x'(h)) in d_k),
@@ -1738,6 +1754,42 @@ fn cubic_correction(
         perturbation(&c.accel, at, &w.coef, None, &mut w.dx, &mut w.qa);
         hn.term(&c.solve, e, h, k, Some((1.0, &w.dx)));
     }
+    hn.term(&c.solve, e, h, 0, None);
+}
+
+/// The second pass of an [`ITERATED`] correction, as the difference to
+/// the first: with the cubic's end moved from the prediction a to the
+/// first pass's corrected end a + `delta`, x'(h) = A a + B g moves by A
+/// delta (the current schedule's A), so d3 by -2 delta + h A delta and
+/// d2 by 3 delta - h A delta ([`cubic_correction`]; d1 = h x'(0) stays),
+/// and the corrected step gains J3 dA (-2 delta + h A delta) + J2 dA
+/// (3 delta - h A delta), given to `hn` (the caller adds `Phi u - minus`):
+/// the same sum as the whole second pass's, without its first rate and
+/// its d1 product.
+fn iterated_terms(
+    c: &Correction,
+    (at, e): (&Accel, &DMatrix<f64>),
+    h: f64,
+    delta: &DVector<f64>,
+    w: &mut CubicWork,
+    hn: &mut Horner,
+) {
+    rate(at, e, delta, None, w);
+    std::mem::swap(&mut w.rate1, &mut w.coef);
+    for (k, [cd, cr]) in [(3, [-2.0, 1.0]), (2, [3.0, -1.0])] {
+        for ((d, v), r) in w
+            .coef
+            .as_mut_slice()
+            .iter_mut()
+            .zip(delta.as_slice())
+            .zip(w.rate1.as_slice())
+        {
+            *d = cd * v + h * (cr * r);
+        }
+        perturbation(&c.accel, at, &w.coef, None, &mut w.dx, &mut w.qa);
+        hn.term(&c.solve, e, h, k, Some((1.0, &w.dx)));
+    }
+    hn.term(&c.solve, e, h, 1, None);
     hn.term(&c.solve, e, h, 0, None);
 }
 
@@ -1879,6 +1931,9 @@ struct Work {
     qa: DVector<f64>,
     /// a - x of a corrected step (states).
     delta: DVector<f64>,
+    /// The first pass's end point of an iterated correction ([`ITERATED`];
+    /// of a modal step: its prediction, modal), states.
+    end: DVector<f64>,
     /// x of a corrected modal step (states).
     xs: DVector<f64>,
     /// Work space of the cubic correction.
@@ -1981,6 +2036,7 @@ impl Work {
             dx: DVector::zeros(ns - n),
             qa: DVector::zeros(n),
             delta: DVector::zeros(ns),
+            end: DVector::zeros(ns),
             xs: DVector::zeros(ns),
             cubic: CubicWork::new(n, ns),
             horner: Horner::new(ns),
@@ -2344,6 +2400,15 @@ impl OutOfPlane {
                         if more {
                             hn.add_dense(transition, &mut w.next);
                         }
+                        if more && self.order >= ITERATED {
+                            // Again through the corrected end point: the
+                            // first pass's correction (next - a, a in
+                            // `delta`) moves the cubic's end.
+                            w.end.copy_from(&w.next);
+                            add(w.end.as_mut_slice(), -1.0, w.delta.as_slice());
+                            iterated_terms(c, (at, e), h, &w.end, &mut w.cubic, hn);
+                            hn.add_dense(transition, &mut w.next);
+                        }
                         if stiff.is_some() {
                             add(w.next.as_mut_slice(), 1.0, w.stiff.free.as_slice());
                         }
@@ -2438,6 +2503,10 @@ impl OutOfPlane {
                     into_modal(&mut w.next, hn, &mut w.modal_y, &mut w.modal_t);
                     // a as x: V a.
                     w.delta.gemv(1.0, basis, &w.next, 0.0);
+                    let iterated = self.order >= ITERATED;
+                    if iterated {
+                        w.end.copy_from(&w.next);
+                    }
                     let more = correction_terms(
                         self.order,
                         c,
@@ -2448,6 +2517,16 @@ impl OutOfPlane {
                         hn,
                     );
                     if more {
+                        into_modal(&mut w.next, hn, &mut w.modal_y, &mut w.modal_t);
+                    }
+                    if more && iterated {
+                        // Again through the corrected end point (as x):
+                        // the first pass's correction V (next - a).
+                        for (d, z) in w.end.iter_mut().zip(w.next.iter()) {
+                            *d = z - *d;
+                        }
+                        w.delta.gemv(1.0, basis, &w.end, 0.0);
+                        iterated_terms(c, (at, e), h, &w.delta, &mut w.cubic, hn);
                         into_modal(&mut w.next, hn, &mut w.modal_y, &mut w.modal_t);
                     }
                 }
