@@ -1136,13 +1136,7 @@ fn after_the_deployment_the_iterated_cubic_keeps_every_output_within_1e_6_of_the
         return;
     };
     let m = Arc::new(m);
-    let outputs = [
-        vr::ALPHA1,
-        vr::TIP_DEFLECTION,
-        vr::AERO_LIFT,
-        vr::ROOT_FORCE_Z,
-        vr::ROOT_MOMENT_X,
-    ];
+    let outputs = common::BENCH_OUTPUTS;
     let run = |tolerance: f64, order: i32| -> Vec<Vec<f64>> {
         let mut f = FoldingWing::instantiate(&InstantiateContext::default())
             .unwrap()
@@ -1163,10 +1157,10 @@ fn after_the_deployment_the_iterated_cubic_keeps_every_output_within_1e_6_of_the
         (0..300)
             .map(|i| {
                 let s = i as f64 * 1e-3;
-                let v = 250.0 + 20.0 * (4.0 * PI * s).sin();
+                let (v, rho) = common::bench_inputs(s);
                 let exact = tolerance < 1e-9 && i % 2 == 1;
                 f.set_real(vr::V, if exact { v * (1.0 + f64::EPSILON) } else { v });
-                f.set_real(vr::RHO, 1.1 * (1.0 - 0.05 * s));
+                f.set_real(vr::RHO, rho);
                 f.do_step(t + s, 1e-3, &mut VecLogger::default()).unwrap();
                 outputs.iter().map(|&r| f.get_real(r)).collect()
             })

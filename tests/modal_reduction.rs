@@ -420,13 +420,7 @@ fn on_the_shipped_database_dropping_the_fast_modes_lags_keeps_flutter_and_output
         m.exit_initialization(&mut VecLogger::default()).unwrap();
         m
     };
-    let outputs = [
-        vr::ALPHA1,
-        vr::TIP_DEFLECTION,
-        vr::AERO_LIFT,
-        vr::ROOT_FORCE_Z,
-        vr::ROOT_MOMENT_X,
-    ];
+    let outputs = common::BENCH_OUTPUTS;
     let run = |m: &mut FoldingWing| {
         let mut t = 0.0;
         for _ in 0..40 {
@@ -435,9 +429,9 @@ fn on_the_shipped_database_dropping_the_fast_modes_lags_keeps_flutter_and_output
         }
         let mut y = Vec::new();
         for i in 0..300 {
-            let s = i as f64 * 1e-3;
-            m.set_real(vr::V, 250.0 + 20.0 * (2.0 * PI * 2.0 * s).sin());
-            m.set_real(vr::RHO, 1.1 * (1.0 - 0.05 * s));
+            let (v, rho) = common::bench_inputs(i as f64 * 1e-3);
+            m.set_real(vr::V, v);
+            m.set_real(vr::RHO, rho);
             m.do_step(t, 1e-3, &mut VecLogger::default()).unwrap();
             t += 1e-3;
             y.push(outputs.map(|r| m.get_real(r)));

@@ -23,6 +23,28 @@ pub fn library_path() -> PathBuf {
         .join("libfoldingwing.so")
 }
 
+/// The outputs `bench_fmu` compares: alpha1, tip.deflection, aero.lift,
+/// root.force_z, root.moment_x.
+pub const BENCH_OUTPUTS: [u32; 5] = {
+    use foldingwing::fmu_model::variables::vr;
+    [
+        vr::ALPHA1,
+        vr::TIP_DEFLECTION,
+        vr::AERO_LIFT,
+        vr::ROOT_FORCE_Z,
+        vr::ROOT_MOMENT_X,
+    ]
+};
+
+/// `bench_fmu`'s manoeuvre, V (m/s) and rho (kg/m^3) `t` s into it: V =
+/// 250 + 20 sin(4 pi t), rho falling 5 % per second from 1.1.
+pub fn bench_inputs(t: f64) -> (f64, f64) {
+    (
+        250.0 + 20.0 * (4.0 * std::f64::consts::PI * t).sin(),
+        1.1 * (1.0 - 0.05 * t),
+    )
+}
+
 pub fn load() -> Fmu {
     Fmu::load(library_path()).unwrap_or_else(|e| panic!("{e}"))
 }
