@@ -14,7 +14,7 @@ mod common;
 
 use common::coarse::{database, wing_options};
 use foldingwing::fmi::{Fmi2Model, InstantiateContext, LogCategory, VecLogger};
-use foldingwing::fmu_model::variables::vr;
+use foldingwing::fmu_model::variables::{self, vr};
 use foldingwing::fmu_model::FoldingWing;
 use foldingwing::model::params::Params;
 use foldingwing::structure::{WingOptions, WingStructure};
@@ -762,39 +762,55 @@ fn on_the_shipped_database_the_augmented_exponential_matches_pade() {
 }
 
 /// A modal step reused within the schedule tolerance (V moved by less
-/// than it) stays modal, and a state saved then continues bit for bit in
-/// another instance: the stored modal coordinates are read in the same
-/// basis.
+/// than it) with the cubic alone (order 4) stays modal, and a state saved
+/// then continues bit for bit in another instance: the stored modal
+/// coordinates are read in the same basis. At the default order (the
+/// stiff pairs split out of the cubic, which the modal step's coordinates
+/// do not do) the move is discretized anew, dense, at the new schedule,
+/// and a state saved then continues bit for bit too.
 #[test]
 fn a_state_saved_while_a_modal_step_serves_within_the_tolerance_restores_bit_for_bit() {
-    use foldingwing::timedomain::outofplane::MODAL_AFTER;
+    use foldingwing::timedomain::outofplane::{CUBIC, MODAL_AFTER};
     let p = Params::default();
-    let mut m = deployed(&p);
-    m.set_real(vr::V, 200.0);
-    m.set_real(vr::RHO, 0.0);
-    m.set_real(vr::BODY_ACCEL_Z, 50.0);
-    m.set_real(vr::SCHEDULE_TOLERANCE, 0.01);
-    let h = 1e-3;
-    let mut t = m.time();
-    for _ in 0..MODAL_AFTER as usize + 5 {
+    for order in [i32::from(CUBIC), variables::CORRECTION_ORDER] {
+        let mut m = deployed(&p);
+        m.set_integer(vr::CORRECTION_ORDER, order);
+        m.set_real(vr::V, 200.0);
+        m.set_real(vr::RHO, 0.0);
+        m.set_real(vr::BODY_ACCEL_Z, 50.0);
+        m.set_real(vr::SCHEDULE_TOLERANCE, 0.01);
+        let h = 1e-3;
+        let mut t = m.time();
+        for _ in 0..MODAL_AFTER as usize + 5 {
+            m.do_step(t, h, &mut VecLogger::default()).unwrap();
+            t += h;
+        }
+        assert!(m.out_of_plane().unwrap().is_modal());
+        let before = m.out_of_plane().unwrap().recomputed;
+        m.set_real(vr::V, 200.5);
         m.do_step(t, h, &mut VecLogger::default()).unwrap();
         t += h;
+        let o = m.out_of_plane().unwrap();
+        if order == i32::from(CUBIC) {
+            assert!(o.is_modal() && o.recomputed == before, "order {order}");
+        } else {
+            assert!(!o.is_modal() && o.recomputed == before + 1, "order {order}");
+        }
+        let saved = m.serialize();
+        let mut b = deployed(&p);
+        b.deserialize(&saved).unwrap();
+        for k in 0..20 {
+            m.do_step(t, h, &mut VecLogger::default()).unwrap();
+            b.do_step(t, h, &mut VecLogger::default()).unwrap();
+            t += h;
+            assert_eq!(
+                probes(&mut m),
+                probes(&mut b),
+                "order {order}, {k} steps on"
+            );
+        }
+        assert_eq!(m.out_of_plane().unwrap().x(), b.out_of_plane().unwrap().x());
     }
-    assert!(m.out_of_plane().unwrap().is_modal());
-    m.set_real(vr::V, 200.5);
-    m.do_step(t, h, &mut VecLogger::default()).unwrap();
-    t += h;
-    assert!(m.out_of_plane().unwrap().is_modal());
-    let saved = m.serialize();
-    let mut b = deployed(&p);
-    b.deserialize(&saved).unwrap();
-    for k in 0..20 {
-        m.do_step(t, h, &mut VecLogger::default()).unwrap();
-        b.do_step(t, h, &mut VecLogger::default()).unwrap();
-        t += h;
-        assert_eq!(probes(&mut m), probes(&mut b), "{k} steps on");
-    }
-    assert_eq!(m.out_of_plane().unwrap().x(), b.out_of_plane().unwrap().x());
 }
 
 /// The forcing of the corrected-step tests: a held incidence of 0.02 rad
@@ -1129,7 +1145,13 @@ fn the_stiff_pairs_exponentiated_follow_the_exact_exponential_closer_than_the_cu
 /// step. At tolerance 0.03 order 5 leaves alpha1 and root.force_z above
 /// 1e-6 of their largest (measured 2.3e-6, 1.4e-6); order ITERATED has
 /// every output within 1e-6 (measured 5.3e-7 at most but root.force_z's
-/// 8.3e-7), each closer than order 5, alpha1 four times.
+/// 8.3e-7), each closer than order 5, alpha1 four times. Then the same
+/// after 0.7 s of constant inputs, where the served step has turned
+/// modal: the move away from it is discretized anew at the default order
+/// (every output within 1e-6, measured 3.3e-7 at most but root.force_z's
+/// 8.3e-7), where order 4's modal step, corrected by the cubic alone,
+/// leaves alpha1 above 1e-6 (measured 7.1e-6; order 6 gave 6.8e-6 while
+/// it kept correcting the modal step).
 #[test]
 fn after_the_deployment_the_iterated_cubic_keeps_every_output_within_1e_6_of_the_exact_schedule() {
     let Some(m) = shipped_model() else {
@@ -1137,7 +1159,7 @@ fn after_the_deployment_the_iterated_cubic_keeps_every_output_within_1e_6_of_the
     };
     let m = Arc::new(m);
     let outputs = common::BENCH_OUTPUTS;
-    let run = |tolerance: f64, order: i32| -> Vec<Vec<f64>> {
+    let run = |tolerance: f64, order: i32, hold: usize| -> (Vec<Vec<f64>>, bool) {
         let mut f = FoldingWing::instantiate(&InstantiateContext::default())
             .unwrap()
             .with_model(m.clone());
@@ -1154,28 +1176,52 @@ fn after_the_deployment_the_iterated_cubic_keeps_every_output_within_1e_6_of_the
             f.do_step(t, h, &mut VecLogger::default()).unwrap();
             t += h;
         }
-        (0..300)
+        let exact = |i: usize| tolerance < 1e-9 && i % 2 == 1;
+        for i in 0..hold {
+            let v = if exact(i) {
+                250.0 * (1.0 + f64::EPSILON)
+            } else {
+                250.0
+            };
+            f.set_real(vr::V, v);
+            f.do_step(t, 1e-3, &mut VecLogger::default()).unwrap();
+            t += 1e-3;
+        }
+        let modal = f.out_of_plane().unwrap().is_modal();
+        let y = (0..300)
             .map(|i| {
                 let s = i as f64 * 1e-3;
                 let (v, rho) = common::bench_inputs(s);
-                let exact = tolerance < 1e-9 && i % 2 == 1;
-                f.set_real(vr::V, if exact { v * (1.0 + f64::EPSILON) } else { v });
+                f.set_real(
+                    vr::V,
+                    if exact(i) {
+                        v * (1.0 + f64::EPSILON)
+                    } else {
+                        v
+                    },
+                );
                 f.set_real(vr::RHO, rho);
                 f.do_step(t + s, 1e-3, &mut VecLogger::default()).unwrap();
                 outputs.iter().map(|&r| f.get_real(r)).collect()
             })
-            .collect()
+            .collect();
+        (y, modal)
     };
-    let exact = run(1e-12, 6);
-    let error = |y: &[Vec<f64>]| -> Vec<f64> {
-        (0..outputs.len())
-            .map(|k| {
-                let column = |y: &[Vec<f64>]| y.iter().map(|r| r[k]).collect::<Vec<_>>();
-                relative_error(&column(y), &column(&exact))
-            })
-            .collect()
+    let errors = |hold: usize, orders: [i32; 2]| {
+        let (exact, _) = run(1e-12, 6, hold);
+        let error = |order: i32| -> (Vec<f64>, bool) {
+            let (y, modal) = run(0.03, order, hold);
+            let e = (0..outputs.len())
+                .map(|k| {
+                    let column = |y: &[Vec<f64>]| y.iter().map(|r| r[k]).collect::<Vec<_>>();
+                    relative_error(&column(&y), &column(&exact))
+                })
+                .collect();
+            (e, modal)
+        };
+        orders.map(error)
     };
-    let (five, six) = (error(&run(0.03, 5)), error(&run(0.03, 6)));
+    let [(five, _), (six, _)] = errors(0, [5, 6]);
     println!("order 5 {five:?}, order 6 {six:?}");
     assert!(five[0] > 1e-6, "{five:?}");
     assert!(six.iter().all(|&e| e < 1e-6), "{six:?}");
@@ -1184,6 +1230,11 @@ fn after_the_deployment_the_iterated_cubic_keeps_every_output_within_1e_6_of_the
         "{six:?} {five:?}"
     );
     assert!(six[0] < 0.25 * five[0], "{six:?} {five:?}");
+    let [(four, modal_four), (held, modal_six)] = errors(700, [4, 6]);
+    println!("after the hold: order 4 {four:?}, order 6 {held:?}");
+    assert!(modal_four && modal_six, "the hold turned the step modal");
+    assert!(four[0] > 1e-6, "{four:?}");
+    assert!(held.iter().all(|&e| e < 1e-6), "{held:?}");
 }
 
 /// `aeroelastic.correction_order` through the FMU (the coarse model, the

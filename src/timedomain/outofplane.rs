@@ -2257,9 +2257,16 @@ impl OutOfPlane {
             // communication points round it in the last bits: such steps
             // share the discretization (a phase error below 1e-7 rad per
             // step in the 73 kHz mode).
+            // A modal step corrects by the cubic alone (no stiff split in
+            // its coordinates): with the stiff pairs' order, a move away
+            // from a modal step's schedule is discretized anew (dense, at
+            // the current schedule), and the steps after it are split.
             Some(st) => {
+                let modal_moved =
+                    self.stiff() && matches!(st.map, Map::Modal { .. }) && st.schedule != *s;
                 let fresh = (st.h - h).abs() > STEP_MATCH * h
-                    || !st.schedule.serves(s, db, self.tolerance, true);
+                    || !st.schedule.serves(s, db, self.tolerance, true)
+                    || modal_moved;
                 (fresh, !fresh && st.schedule == *s)
             }
             None => (true, false),
