@@ -1426,7 +1426,9 @@ pub const STIFF: u8 = 5;
 /// The first pass's end is right to second order in the schedule's move
 /// where a is right to first, so the cubic's ends, and with them the
 /// terms in dA, gain an order (docs/timedomain.md, "The cubic iterated").
-/// A third pass changes the third digit of the error only.
+/// A third pass changes the third digit of the error only. (A modal step
+/// is not corrected at orders [`STIFF`] and above: a move away from its
+/// schedule is discretized anew, dense.)
 pub const ITERATED: u8 = 6;
 
 /// A pair of A0 is stiff, for [`StiffPairs`], when its |lambda| h exceeds
@@ -1931,8 +1933,9 @@ struct Work {
     qa: DVector<f64>,
     /// a - x of a corrected step (states).
     delta: DVector<f64>,
-    /// The first pass's end point of an iterated correction ([`ITERATED`];
-    /// of a modal step: its prediction, modal), states.
+    /// The first pass's correction of an iterated one ([`ITERATED`]; a
+    /// modal step is not corrected at that order: [`OutOfPlane::advance`]
+    /// discretizes a move away from it anew), states.
     end: DVector<f64>,
     /// x of a corrected modal step (states).
     xs: DVector<f64>,
@@ -2510,10 +2513,6 @@ impl OutOfPlane {
                     into_modal(&mut w.next, hn, &mut w.modal_y, &mut w.modal_t);
                     // a as x: V a.
                     w.delta.gemv(1.0, basis, &w.next, 0.0);
-                    let iterated = self.order >= ITERATED;
-                    if iterated {
-                        w.end.copy_from(&w.next);
-                    }
                     let more = correction_terms(
                         self.order,
                         c,
@@ -2524,16 +2523,6 @@ impl OutOfPlane {
                         hn,
                     );
                     if more {
-                        into_modal(&mut w.next, hn, &mut w.modal_y, &mut w.modal_t);
-                    }
-                    if more && iterated {
-                        // Again through the corrected end point (as x):
-                        // the first pass's correction V (next - a).
-                        for (d, z) in w.end.iter_mut().zip(w.next.iter()) {
-                            *d = z - *d;
-                        }
-                        w.delta.gemv(1.0, basis, &w.end, 0.0);
-                        iterated_terms(c, (at, e), h, &w.delta, &mut w.cubic, hn);
                         into_modal(&mut w.next, hn, &mut w.modal_y, &mut w.modal_t);
                     }
                 }
