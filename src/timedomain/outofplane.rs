@@ -1892,7 +1892,9 @@ pub struct OutOfPlane {
     /// exponential at each step's schedule than ETD2RK for some 30 % more
     /// time per step (docs/timedomain.md, "Cubic correction"); [`STIFF`]
     /// the cubic with the stiff pairs' free motion exponentiated
-    /// ([`StiffPairs`], "Stiff pairs").
+    /// ([`StiffPairs`], "Stiff pairs"); [`ITERATED`] (the FMU's default)
+    /// that cubic passed a second time, through its corrected end point
+    /// ("The cubic iterated").
     pub order: u8,
     /// Work space of a step, so that it allocates nothing.
     work: Work,

@@ -319,13 +319,12 @@ pub fn stiff_pairs(ss: &StateSpace, st: &Structure, h: f64, turn: f64) -> Vec<Pa
         // eigenvalue to first order in the damping and the air forces
         // (from i omega, the first solve left residuals of 2e-4 and 2e-2
         // on the shipped model, and a second solve was needed).
+        // (i omega where the quotient is not finite or strays by half of
+        // omega: a start that poor would converge to another pair.)
         let zy = dot(&z, &y);
         let rq = dot(&z, &blocks.apply(&y)) / zy;
-        let sigma = if rq.is_finite() && zy.norm() > 0.0 {
-            rq
-        } else {
-            sigma
-        };
+        let near = rq.is_finite() && (rq - sigma).norm() < 0.5 * omega;
+        let sigma = if near { rq } else { sigma };
         let Some(p) = blocks.refine(sigma, y, z) else {
             continue;
         };
@@ -454,15 +453,18 @@ mod tests {
             assert!(norm(&d) < 1e-12 * norm(&dense));
             assert!((dot(&p.left, &p.right) - 1.0).norm() < 1e-12);
             // Left and right vectors of distinct eigenvalues are
-            // orthogonal to the residuals: with |z| = |y| = 1 and
-            // residuals r, (lambda_p - lambda_q) z_p^T y_q = O(r |lambda|),
-            // so |z_p^T y_q| <= 2 CONVERGED |lambda_p| / |lambda_p -
-            // lambda_q| before z's scaling by 1 / z_p^T y_p (the same for
-            // the conjugate pairs' y).
+            // orthogonal to the residuals: with |z| = |y| = 1, A y_q =
+            // lambda_q y_q + r_q and z_p^T A = lambda_p z_p^T + s_p^T,
+            // (lambda_p - lambda_q) z_p^T y_q = z_p^T r_q - s_p^T y_q, so
+            // |z_p^T y_q| <= CONVERGED (|lambda_p| + |lambda_q|) /
+            // |lambda_p - lambda_q| before z's scaling by 1 / z_p^T y_p
+            // (the same for the conjugate pairs' y). (On this model the
+            // products are some 1e-11, far inside.)
             for q in &pairs {
                 if q.lambda != p.lambda {
                     let zy = norm(&p.left).recip();
-                    let bound = |mu: C| 2.0 * CONVERGED * p.lambda.norm() / (p.lambda - mu).norm();
+                    let bound =
+                        |mu: C| CONVERGED * (p.lambda.norm() + mu.norm()) / (p.lambda - mu).norm();
                     let c: Vec<C> = q.right.iter().map(|v| v.conj()).collect();
                     for (y, mu) in [(&q.right, q.lambda), (&c, q.lambda.conj())] {
                         let o = dot(&p.left, y).norm() * zy / norm(y);
