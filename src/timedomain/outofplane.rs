@@ -1680,9 +1680,9 @@ impl CubicWork {
     }
 }
 
-/// `out = A x + B g` (g = 0 when None) at the schedule of `at`, without forming A: the rows
-/// of q (q'), of q'' ([`Accel::apply`]) and of the lags (`E q' + (r V / b)
-/// x_L`, [`assemble_rational`]).
+/// `out = A x + B g` (g = 0 when None) at the schedule of `at`, without
+/// forming A: the rows of q (q'), of q'' ([`Accel::apply`]) and of the
+/// lags (`E q' + (r V / b) x_L`, [`assemble_rational`]).
 fn rate(
     at: &Accel,
     e: &DMatrix<f64>,
@@ -1933,7 +1933,8 @@ struct Work {
     /// dA x + dB g of a corrected step (states - n), q'' at one schedule (n).
     dx: DVector<f64>,
     qa: DVector<f64>,
-    /// a - x of a corrected step (states).
+    /// The exponential Euler prediction a of a corrected dense step (x of
+    /// a modal one: V a), states.
     delta: DVector<f64>,
     /// The first pass's correction of an iterated one ([`ITERATED`]; a
     /// modal step is not corrected at that order: [`OutOfPlane::advance`]
@@ -2262,11 +2263,12 @@ impl OutOfPlane {
             // communication points round it in the last bits: such steps
             // share the discretization (a phase error below 1e-7 rad per
             // step in the 73 kHz mode).
-            // A modal step corrects by the cubic alone (no stiff split in
-            // its coordinates): with the stiff pairs' order, a move away
-            // from a modal step's schedule is discretized anew (dense, at
-            // the current schedule), and the steps after it are split.
             Some(st) => {
+                // A modal step corrects by the cubic alone (no stiff split
+                // in its coordinates): with the stiff pairs' orders a move
+                // away from a modal step's schedule is discretized anew
+                // (dense, at the current schedule), and the steps after it
+                // are split.
                 let modal_moved =
                     self.stiff() && matches!(st.map, Map::Modal { .. }) && st.schedule != *s;
                 let fresh = (st.h - h).abs() > STEP_MATCH * h
