@@ -44,6 +44,10 @@
 //! `FOLDWING_BENCH_LAG_MODES=4` sets `aeroelastic.lag_modes` for the
 //! reduced runs (and their own reference).
 //!
+//! `FOLDWING_BENCH_TURN=0.0125` sets `aeroelastic.deployment_turn` for
+//! every run (the 0.1 ms reference's steps turn by less than 0.01 rad:
+//! split at the kinks alone whatever it is).
+//!
 //! `FOLDWING_BENCH_MODES=0,8,10,12,10+4` runs the aeroelastic cases with
 //! those `aeroelastic.modes` (the modal reduction; `m+f`: with
 //! `aeroelastic.folded_modes` f; default 0 alone). In the FMU
@@ -163,6 +167,12 @@ fn instance<'a>(
     }
     if let Some(scheme) = SCHEME.with(|s| s.get()) {
         w.set("aeroelastic.deployment_step", f64::from(scheme))?;
+    }
+    if let Some(turn) = std::env::var("FOLDWING_BENCH_TURN")
+        .ok()
+        .and_then(|v| v.parse::<f64>().ok())
+    {
+        w.set("aeroelastic.deployment_turn", turn)?;
     }
     // FOLDWING_BENCH_CORRECTION=5: that `aeroelastic.correction_order` for
     // the runs within a schedule tolerance (not the references, nor the

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table by `cargo run -p model-description`: do not edit by hand. -->
-<fmiModelDescription fmiVersion="2.0" modelName="FoldingWing" guid="{09f8db49-5958-14f3-79e0-ab1e91f06084}" description="Aeroelastic model of a missile&apos;s longitudinal double folding wing: deployment dynamics of the two plates and their loads on the missile" version="0.1.0" generationTool="FoldingWing model-description 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FoldingWing" guid="{e6a23b6b-c012-f5f8-a3b0-635815dd65ad}" description="Aeroelastic model of a missile&apos;s longitudinal double folding wing: deployment dynamics of the two plates and their loads on the missile" version="0.1.0" generationTool="FoldingWing model-description 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FoldingWing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -247,185 +247,188 @@
       <Integer min="0" max="3" start="3"/>
     </ScalarVariable>
     <!-- index 47 -->
+    <ScalarVariable name="aeroelastic.deployment_turn" valueReference="135" description="with aeroelastic.deployment_step 1 or 3: the largest turn of theta1 or phi over one piece of a moving step. Such a step is integrated in pieces: split where the deployment has an event (a lock or stop impact, the latch release) and where theta1 or phi crosses a line of the database&apos;s grid (the schedule&apos;s kinks), then evenly so that no piece turns by more than this; each piece costs one exponential. 0.025 (the default) keeps the outputs within about 1e-5 of 0.1 ms steps at 1 ms on the shipped database (m = 10, lag_modes 4) for some 1.6 times the CPU time of no such split, 0.0125 within about 2e-6 for 2.7 times; a value above the turn of any step (10) splits at the kinks only (README, The moving step in pieces)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.005" max="10" start="0.025"/>
+    </ScalarVariable>
+    <!-- index 48 -->
     <ScalarVariable name="aeroelastic.correction_order" valueReference="133" description="how a step served within aeroelastic.schedule_tolerance is corrected to the current schedule (exponential time differencing about the cached matrices): 6 (the default) as 5, the cubic then passed a second time, through the first pass&apos;s corrected end point instead of the exponential Euler prediction: on the shipped model (m = 10, V and rho every step after the deployment) every output within 1e-6 of the exact-schedule reference at the default tolerance (order 5: alpha1 2.3e-6) and within about 1e-6 at tolerance 0.1, for some 25 % more CPU time per corrected step (README, The cubic iterated); 5 the state cubic over the step (its value and rate at both ends, the rates from the current matrices), with the stiff structural pairs (turning more than 4 rad per step) taken out of the cubic and their free motion exponentiated at the current schedule (their eigenvalues shifted by the schedule&apos;s move; the pairs found at each new discretization by inverse iteration from the normal modes): alpha1 some 4 to 7 times and root.force_z 1.6 to 2 times closer than with 4; 4 the cubic alone; 2 and 3 the state linear over the step (ETD2RK); 1 exponential Euler; 0 none (the cached matrices frozen, the steady forces the current schedule&apos;s) (docs/timedomain.md)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="6" start="6"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 49 -->
     <ScalarVariable name="theta1" valueReference="200" description="inner wing angle about the root pin, from +x toward +y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 50 -->
     <ScalarVariable name="theta2" valueReference="201" description="theta1 - phi (the paper&apos;s absolute outer angle, up to the sense of phi)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 51 -->
     <ScalarVariable name="phi" valueReference="202" description="opening angle of the outer wing about the fold pin (0 folded, pi straight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 52 -->
     <ScalarVariable name="theta1_dot" valueReference="203" description="rate of theta1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 53 -->
     <ScalarVariable name="theta2_dot" valueReference="204" description="rate of theta2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 54 -->
     <ScalarVariable name="phi_dot" valueReference="205" description="rate of phi" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 55 -->
     <ScalarVariable name="inner_locked" valueReference="206" description="the inner lock has engaged" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 56 -->
     <ScalarVariable name="outer_locked" valueReference="207" description="the outer lock has engaged" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 57 -->
     <ScalarVariable name="deployed" valueReference="208" description="both locks have engaged" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 58 -->
     <ScalarVariable name="deploy_time" valueReference="209" description="time at which both locks engaged, -1 before" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 59 -->
     <ScalarVariable name="root.force_x" valueReference="210" description="force of the wing on the missile at O1, frame B, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 60 -->
     <ScalarVariable name="root.force_y" valueReference="211" description="force of the wing on the missile at O1, frame B, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 61 -->
     <ScalarVariable name="root.force_z" valueReference="212" description="force of the wing on the missile at O1, frame B, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 62 -->
     <ScalarVariable name="root.moment_x" valueReference="213" description="moment of the wing on the missile about O1, frame B, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 63 -->
     <ScalarVariable name="root.moment_y" valueReference="214" description="moment of the wing on the missile about O1, frame B, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 64 -->
     <ScalarVariable name="root.moment_z" valueReference="215" description="moment of the wing on the missile about O1, frame B, z (through pin, lock, stop and piston together)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 65 -->
     <ScalarVariable name="fold_pin.moment" valueReference="216" description="moment of the inner wing on the outer wing about the fold pin axis, positive in the sense of increasing phi (spring plus latch or lock)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 66 -->
     <ScalarVariable name="lock.inner_impulse" valueReference="217" description="angular impulse of the inner lock&apos;s impact (about the root pin), 0 before it" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 67 -->
     <ScalarVariable name="lock.outer_impulse" valueReference="218" description="angular impulse of the outer lock&apos;s impact (about the fold pin), 0 before it" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 68 -->
     <ScalarVariable name="latch.released" valueReference="219" description="the latch has released the outer wing" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 69 -->
     <ScalarVariable name="latch.released_at" valueReference="220" description="time of the latch release, -1 before" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 70 -->
     <ScalarVariable name="inner.centroid_x" valueReference="221" description="inner plate centroid, frame B, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 71 -->
     <ScalarVariable name="inner.centroid_y" valueReference="222" description="inner plate centroid, frame B, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 72 -->
     <ScalarVariable name="outer.centroid_x" valueReference="223" description="outer plate centroid, frame B, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 73 -->
     <ScalarVariable name="outer.centroid_y" valueReference="224" description="outer plate centroid, frame B, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 74 -->
     <ScalarVariable name="energy.kinetic" valueReference="225" description="kinetic energy of the in-plane motion relative to the missile" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 75 -->
     <ScalarVariable name="energy.spring" valueReference="226" description="energy stored in the fold spring" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 76 -->
     <ScalarVariable name="body.clearance" valueReference="227" description="smallest distance of the outer plate&apos;s corners from the body wall (negative: inside the body; a warning is logged)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 77 -->
     <ScalarVariable name="alpha1" valueReference="228" description="root torsion: rotation of the wing about the inner span axis x1 (out-of-plane model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 78 -->
     <ScalarVariable name="alpha1_dot" valueReference="229" description="rate of alpha1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 79 -->
     <ScalarVariable name="beta1" valueReference="230" description="root flap: rotation of the inner plate about its chord axis y1 through O1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 80 -->
     <ScalarVariable name="aero.lift" valueReference="231" description="total aerodynamic normal force on both plates along +z (frame B) from the out-of-plane model: incidence plus elastic motion" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 81 -->
     <ScalarVariable name="tip.deflection" valueReference="232" description="out-of-plane displacement (+z, frame B) of the outer tip&apos;s trailing corner (the corner at c = +c2/2, downstream once deployed)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 82 -->
     <ScalarVariable name="root.torsion_moment" valueReference="233" description="moment in the root torsion spring, torsion.k alpha1, about x1 (on the missile)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 83 -->
     <ScalarVariable name="root.bending_moment" valueReference="234" description="moment in the root flap spring, flap.k beta1, about y1 (on the missile)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 84 -->
     <ScalarVariable name="flutter.speed" valueReference="235" description="flutter speed of the current configuration at the current density and Mach (from the database flutter boundary); 1e6 m/s where there is none, or no boundary in the database" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 85 -->
     <ScalarVariable name="flutter.margin" valueReference="236" description="1 - V / flutter.speed (1 at rest, 0 at flutter, negative beyond)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 86 -->
     <ScalarVariable name="mach" valueReference="237" description="Mach number V / sound_speed at which the aerodynamics are scheduled; 0.95 to 1.2 is the transonic bridge (a warning is logged on entering it)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 87 -->
     <ScalarVariable name="mode1.amplitude" valueReference="238" description="amplitude (kg^0.5 m, mass-normalised) of the lowest normal mode at the current fold angle: phi_k^T M q" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 87 -->
+    <!-- index 88 -->
     <ScalarVariable name="mode2.amplitude" valueReference="239" description="amplitude of the second normal mode at the current fold angle" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 88 -->
+    <!-- index 89 -->
     <ScalarVariable name="mode3.amplitude" valueReference="240" description="amplitude of the third normal mode at the current fold angle" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 89 -->
+    <!-- index 90 -->
     <ScalarVariable name="mode4.amplitude" valueReference="241" description="amplitude of the fourth normal mode at the current fold angle" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 90 -->
+    <!-- index 91 -->
     <ScalarVariable name="aeroelastic.active" valueReference="242" description="the out-of-plane aeroelastic model runs (see aeroelastic.enabled)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
       <Unknown index="50" dependencies=""/>
       <Unknown index="51" dependencies=""/>
@@ -435,14 +438,14 @@
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
       <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies="1 2 4 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies="1 2 4 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="60" dependencies="1 2 4 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="61" dependencies="1 2 4 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="62" dependencies="1 2 4 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="63" dependencies="1 2 4 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="64" dependencies="1 2 4 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="65" dependencies=""/>
+      <Unknown index="65" dependencies="1 2 4 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
@@ -456,8 +459,8 @@
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies="1 2 4 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="80" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies="1 2 4 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="81" dependencies=""/>
       <Unknown index="82" dependencies=""/>
       <Unknown index="83" dependencies=""/>
@@ -468,51 +471,52 @@
       <Unknown index="88" dependencies=""/>
       <Unknown index="89" dependencies=""/>
       <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="48" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="49" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="50" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="51" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="52" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="53" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="54" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="55" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="56" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="57" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="58" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="59" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="60" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="61" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="62" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="63" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="64" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="65" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="66" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="67" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="68" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="69" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="70" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="71" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="72" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="73" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="74" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="75" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="76" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="77" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="78" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="79" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="80" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="81" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="82" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="83" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="84" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="85" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="86" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="87" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="88" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="89" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="90" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="49" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="50" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="51" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="52" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="53" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="54" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="55" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="56" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="57" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="58" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="59" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="60" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="61" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="62" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="63" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="64" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="65" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="66" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="67" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="68" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="69" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="70" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="71" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="72" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="73" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="74" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="75" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="76" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="77" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="78" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="79" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="80" dependencies="1 2 4 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="81" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="82" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="83" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="84" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="85" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="86" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="87" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="88" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="89" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="90" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="91" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -27,6 +27,16 @@
 //!   tip.deflection and aero.lift at 1 ms within 5e-2 of the 0.25 ms run,
 //!   and closer at 0.5 ms (printed: 6.7e-3, 9.3e-4, 4.4e-3, 6.6e-4 at
 //!   1 ms for the forms 0 to 3).
+//! - the moving step in pieces (`aeroelastic.deployment_step` 3 through
+//!   the model trait, ignored: about 30 s in release): the coarse wing on
+//!   a database whose grid lines the deployment crosses (theta1 at 60 deg
+//!   and the lock, phi every 45 deg from 90 deg), in air and the missile
+//!   turning, deployed past both locks at 1 ms steps, against RK4 at 1 us
+//!   along the deployment's own path (recorded every 0.5 us), the
+//!   coordinates and their rates every 1 ms: split at the schedule's kinks
+//!   (events, grid lines) about 9 times closer than one piece per step,
+//!   and by the default `aeroelastic.deployment_turn` too some 10 to 20
+//!   times closer again.
 //! - `aeroelastic.deployment_step` outside 0 to 3 is refused by name
 //!   through the C API; a state saved during the deployment continues bit
 //!   for bit in an instance of another form (the form is in the state).
@@ -35,14 +45,16 @@ mod common;
 
 use common::coarse::{database, wing_options};
 use foldingwing::fmi::{Fmi2Model, InstantiateContext, VecLogger};
-use foldingwing::fmu_model::variables::vr;
+use foldingwing::fmu_model::variables::{vr, DEPLOYMENT_TURN};
 use foldingwing::fmu_model::FoldingWing;
 use foldingwing::model::params::Params;
 use foldingwing::structure::WingStructure;
+use foldingwing::timedomain::database::{Database, DatabaseOptions};
 use foldingwing::timedomain::outofplane::{
     commutator_free_magnus4, frozen_step, Forcing, OutOfPlane, OutOfPlaneModel, Schedule,
 };
 use nalgebra::{DMatrix, DVector};
+use std::f64::consts::PI;
 use std::sync::Arc;
 
 const SPAN: f64 = 0.02;
@@ -343,5 +355,203 @@ fn a_state_saved_during_the_deployment_continues_bit_for_bit() {
         ] {
             assert_eq!(a.get_real(r).to_bits(), b.get_real(r).to_bits(), "step {i}");
         }
+    }
+}
+
+/// The coarse wing's database on a grid whose lines the deployment
+/// crosses: theta1 at 60 deg and the lock, phi every 45 deg from 90 deg
+/// (linear between them: the moving matrices' slope jumps at each line,
+/// and theta1 below 60 deg, phi below 90 deg are clamped).
+fn kinked_database() -> Arc<Database> {
+    let p = Params::default();
+    let o = DatabaseOptions {
+        theta1: vec![60f64.to_radians(), p.lock_theta1],
+        phi: vec![PI / 2.0, 0.75 * PI, PI],
+        mach: vec![0.0],
+        mesh: common::coarse::mesh(),
+        wing: wing_options(),
+        flutter: None,
+        ..DatabaseOptions::for_params(&p)
+    };
+    Arc::new(Database::build(&p, &o, &mut |_| {}).unwrap())
+}
+
+const TURNING: [(u32, f64); 4] = [
+    (vr::BODY_ACCEL_Z, 30.0),
+    (vr::BODY_OMEGA_X, 1.5),
+    (vr::BODY_OMEGA_Y, -2.0),
+    (vr::BODY_OMEGA_Z, 4.0),
+];
+
+/// The coarse wing on `m` in flight and turning, deployment_step 3, the
+/// exact schedule; `aeroelastic.enabled` and `aeroelastic.deployment_turn`
+/// as given.
+fn turning_wing(m: &Arc<OutOfPlaneModel>, aeroelastic: bool, turn: f64) -> FoldingWing {
+    let mut w = FoldingWing::instantiate(&InstantiateContext::default())
+        .unwrap()
+        .with_model(m.clone());
+    w.set_boolean(vr::AEROELASTIC_ENABLED, aeroelastic);
+    w.set_integer(vr::DEPLOYMENT_STEP, 3);
+    w.set_real(vr::DEPLOYMENT_TURN, turn);
+    w.set_real(vr::SCHEDULE_TOLERANCE, 0.0);
+    w.set_real(vr::V, 200.0);
+    w.set_real(vr::RHO, 1.1);
+    w.set_real(vr::ALPHA, 0.02);
+    for (r, v) in TURNING {
+        w.set_real(r, v);
+    }
+    w.exit_initialization(&mut VecLogger::default()).unwrap();
+    w
+}
+
+/// The schedule and forcing of the turning wing at deployment angles and
+/// rates `c` = (theta1, phi, theta1', phi') and `sound_speed`.
+fn turning(sound_speed: f64, c: [f64; 4]) -> (Schedule, Forcing) {
+    let s = Schedule {
+        theta1: c[0],
+        phi: c[1],
+        speed: 200.0,
+        density: 1.1,
+        sound_speed,
+    };
+    let f = Forcing {
+        incidence: 0.02,
+        specific_force_z: TURNING[0].1,
+        body_rate: [TURNING[1].1, TURNING[2].1, TURNING[3].1],
+        theta1_dot: c[2],
+        phi_dot: c[3],
+    };
+    (s, f)
+}
+
+/// The deployment's path every `dt` from 0 to `span` (the deployment core
+/// alone: the out-of-plane motion does not feed back into it).
+fn path(m: &Arc<OutOfPlaneModel>, dt: f64, span: f64) -> Vec<[f64; 4]> {
+    let mut w = turning_wing(m, false, DEPLOYMENT_TURN);
+    let read = |w: &mut FoldingWing| {
+        [vr::THETA1, vr::PHI, vr::THETA1_DOT, vr::PHI_DOT].map(|r| w.get_real(r))
+    };
+    let mut out = vec![read(&mut w)];
+    for i in 0..(span / dt).round() as usize {
+        w.do_step(i as f64 * dt, dt, &mut VecLogger::default())
+            .unwrap();
+        out.push(read(&mut w));
+    }
+    out
+}
+
+/// x' = A(s(t)) x + B(s(t)) g(t) by RK4 at step 2 dt along `path` (its
+/// points every dt), x at every multiple of `every` steps of dt.
+fn runge_kutta_along(
+    m: &Arc<OutOfPlaneModel>,
+    sound_speed: f64,
+    path: &[[f64; 4]],
+    dt: f64,
+    every: usize,
+) -> Vec<DVector<f64>> {
+    let oop = OutOfPlane::new(m.clone());
+    let rhs = |c: [f64; 4], x: &DVector<f64>| -> DVector<f64> {
+        let (s, f) = turning(sound_speed, c);
+        let (ss, _) = m.state_space(&s).unwrap();
+        let f_alpha = m.database.extras(s.theta1, s.phi, s.mach()).f_alpha;
+        &ss.a * x + &ss.b * oop.forces_with(&s, &f, &f_alpha)
+    };
+    let h = 2.0 * dt;
+    let mut x = DVector::zeros(m.states());
+    let mut out = vec![x.clone()];
+    for k in (0..path.len() - 2).step_by(2) {
+        let k1 = rhs(path[k], &x);
+        let k2 = rhs(path[k + 1], &(&x + &k1 * (0.5 * h)));
+        let k3 = rhs(path[k + 1], &(&x + &k2 * (0.5 * h)));
+        let k4 = rhs(path[k + 2], &(&x + &k3 * h));
+        x += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+        if (k + 2) % every == 0 {
+            out.push(x.clone());
+        }
+    }
+    out
+}
+
+/// Largest difference over the samples of the coordinates (`part` 0) or
+/// their rates (1), over the reference's largest.
+fn path_error(m: &OutOfPlaneModel, a: &[DVector<f64>], r: &[DVector<f64>], part: usize) -> f64 {
+    let n = m.coordinates();
+    let scale = r
+        .iter()
+        .map(|x| x.rows(part * n, n).amax())
+        .fold(0.0, f64::max);
+    a.iter()
+        .zip(r)
+        .map(|(x, y)| (x.rows(part * n, n) - y.rows(part * n, n)).amax())
+        .fold(0.0, f64::max)
+        / scale
+}
+
+#[test]
+#[ignore = "about a minute in release: scripts/test.sh runs it with the ignored tests"]
+fn the_moving_step_split_at_its_kinks_follows_runge_kutta_along_the_deployment() {
+    let st = WingStructure::new(&Params::default(), &wing_options()).unwrap();
+    let m = Arc::new(OutOfPlaneModel::new(st, kinked_database()).unwrap());
+    let a_sound = turning_wing(&m, true, DEPLOYMENT_TURN).get_real(vr::SOUND_SPEED);
+    // The deployment to past both locks (the coarse wing's at 73 and
+    // 100 ms), its path every 0.5 us.
+    let (dt, span, h): (f64, f64, f64) = (5e-7, 0.11, 1e-3);
+    let per = (h / dt).round() as usize;
+    let fine = path(&m, dt, span);
+    let reference = runge_kutta_along(&m, a_sound, &fine, dt, per);
+    // (RK4 at twice the step, against it: the reference's own error.)
+    let coarse: Vec<[f64; 4]> = fine.iter().step_by(2).copied().collect();
+    let check = runge_kutta_along(&m, a_sound, &coarse, 2.0 * dt, per / 2);
+    let own = [0, 1].map(|p| path_error(&m, &check, &reference, p));
+    // Through the model trait: split at the kinks only
+    // (`aeroelastic.deployment_turn` above any step's turn), and by the
+    // default turn too.
+    let steps = (span / h).round() as usize;
+    let through = |turn: f64| {
+        let mut wing = turning_wing(&m, true, turn);
+        let mut xs = vec![wing.out_of_plane().unwrap().x()];
+        for i in 0..steps {
+            wing.do_step(i as f64 * h, h, &mut VecLogger::default())
+                .unwrap();
+            xs.push(wing.out_of_plane().unwrap().x());
+        }
+        xs
+    };
+    let split = through(10.0);
+    let turned = through(DEPLOYMENT_TURN);
+    // The same steps in one piece each, as before the split: the ends and
+    // the middle from the path.
+    let mut oop = OutOfPlane::new(m.clone());
+    let mut whole = vec![oop.x()];
+    for i in 0..steps {
+        let (a, b, c) = (fine[i * per], fine[(i + 1) * per], fine[i * per + per / 2]);
+        let (s0, f0) = turning(a_sound, a);
+        let (s1, f1) = turning(a_sound, b);
+        let (sm, fm) = turning(a_sound, c);
+        let mean: [f64; 4] = std::array::from_fn(|j| 0.5 * (a[j] + b[j]));
+        let (smid, fmid) = turning(a_sound, mean);
+        if a[..2] == b[..2] {
+            oop.advance(h, &smid, &fmid).unwrap();
+        } else {
+            oop.advance_end_quadratic(h, (&s0, &f0), (&s1, &f1), (&smid, &fmid), (&sm, &fm))
+                .unwrap();
+        }
+        whole.push(oop.x());
+    }
+    let e_split = [0, 1].map(|p| path_error(&m, &split, &reference, p));
+    let e_whole = [0, 1].map(|p| path_error(&m, &whole, &reference, p));
+    let e_turned = [0, 1].map(|p| path_error(&m, &turned, &reference, p));
+    println!(
+        "against RK4 at 1 us (coordinates, rates): one piece per step {:.2e}, {:.2e}; split at the kinks {:.2e}, {:.2e}; and by turn {:.2e}, {:.2e}; RK4 at 2 us {:.2e}, {:.2e}",
+        e_whole[0], e_whole[1], e_split[0], e_split[1], e_turned[0], e_turned[1], own[0], own[1]
+    );
+    // (RK4 across an event inside its step is first order there, so its
+    // 1 us error is about its difference to 2 us: measured 0.8 % and 1.2 %
+    // of the split's. The split at the kinks against one piece: 0.11 and
+    // 0.12; by turn too against the kinks only: 0.046 and 0.10.)
+    for p in 0..2 {
+        assert!(own[p] < 0.03 * e_split[p], "{own:?} {e_split:?}");
+        assert!(e_split[p] < 0.2 * e_whole[p], "{e_split:?} {e_whole:?}");
+        assert!(e_turned[p] < 0.2 * e_split[p], "{e_turned:?} {e_split:?}");
     }
 }

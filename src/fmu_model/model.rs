@@ -7,7 +7,7 @@ use crate::fmi::model::{
     Fmi2Model, InstantiateContext, LogCategory, Logger, ModelError, NullLogger, Phase, StepOutcome,
 };
 use crate::fmi::variable::{Unit, Variable};
-use crate::model::deployment::{Deployment, Event, Hold, COORDINATE_NAMES};
+use crate::model::deployment::{Deployment, DeploymentState, Event, Hold, COORDINATE_NAMES};
 use crate::model::dynamics::Environment;
 use crate::model::geometry::body_clearance;
 use crate::model::loads::{centroids, pin_loads, PinLoads};
@@ -182,6 +182,8 @@ pub struct FoldingWing {
     deployment_step: u8,
     /// `aeroelastic.correction_order`: 0 to 6 (`OutOfPlane::order`).
     correction_order: u8,
+    /// `aeroelastic.deployment_turn`, rad.
+    deployment_turn: f64,
     given: Option<Given>,
     /// The out-of-plane motion, when the aeroelastic model runs.
     out_of_plane: Option<OutOfPlane>,
@@ -209,8 +211,8 @@ const STATE_MAGIC: &[u8; 4] = b"FWMS";
 /// 4: with `aeroelastic.modes`; 5: with `aeroelastic.deployment_step`;
 /// 6: with the schedule held and served corrected, and for how many steps
 /// (`HELD_AFTER`), and `aeroelastic.correction_order`; 7: with
-/// `aeroelastic.lag_modes`.
-const STATE_VERSION: u16 = 7;
+/// `aeroelastic.lag_modes`; 8: with `aeroelastic.deployment_turn`.
+const STATE_VERSION: u16 = 8;
 
 /// Models built in this process, by the database's hash,
 /// `aeroelastic.modes` and `folded_modes`, and `lag_modes`: an FMU reset per case of a sweep builds the
@@ -283,6 +285,7 @@ impl FoldingWing {
             folded_modes: 0,
             lag_modes: 0,
             deployment_step: variables::DEPLOYMENT_STEP as u8,
+            deployment_turn: variables::DEPLOYMENT_TURN,
             correction_order: variables::CORRECTION_ORDER as u8,
             given: None,
             out_of_plane: None,
@@ -373,6 +376,193 @@ impl FoldingWing {
             body_rate: self.inputs.body_rate,
             theta1_dot,
             phi_dot,
+        }
+    }
+
+    /// The schedule (configuration of `state`, the inputs of now) and
+    /// forcing (its rates) of a deployment state.
+    fn configuration(&self, state: &DeploymentState) -> (Schedule, Forcing) {
+        let schedule = Schedule {
+            theta1: state.q.x,
+            phi: state.q.y,
+            ..self.schedule_now()
+        };
+        (schedule, self.forcing(state.qd.x, state.qd.y))
+    }
+
+    /// A moving step from `start` (the deployment at `t0`, after any impulse
+    /// of the communication point) to the deployment's state now, `h` later,
+    /// in the pieces that `aeroelastic.deployment_step` 1 and 3 integrate one
+    /// by one: the moving matrices about each piece's end are smooth inside
+    /// a piece. They have kinks where the schedule has: at the step's
+    /// `events` (a lock or stop impact makes the rates jump, a latch release
+    /// or a stop left the accelerations) and where theta1 or phi crosses a
+    /// line of the database's grid (its coefficients are linear between the
+    /// lines: the slope of A(s) jumps there; theta1's first line is where
+    /// the clamp below it ends). Across a kink, the quadratic in s through a
+    /// piece's start, middle and end is first order only: on the shipped
+    /// database at 1 ms steps alpha1's error grew a hundredfold where theta1
+    /// crossed 90 deg, and the outer lock's impact inside the step left
+    /// every output off by 3e-4 to 4e-2 (docs/timedomain.md, "Moving
+    /// configuration"). The configurations inside the step come from the
+    /// deployment advanced again from `start` (DOPRI5 at the same
+    /// tolerance): an event's piece ends just before it (its rates, the
+    /// left limit) and the next starts there with the rates just after it;
+    /// a grid crossing is located on the cubic Hermite interpolant of the
+    /// angles between the ends of its event-free interval, then the
+    /// deployment advanced there. The last piece ends at the deployment's
+    /// own state, as one piece did before. Kinks closer than
+    /// [`KINK_MERGE`] h to another or to an end are not split at.
+    fn moving_pieces(
+        &self,
+        start: &DeploymentState,
+        t0: f64,
+        h: f64,
+        env: &Environment,
+        events: &[Event],
+    ) -> Option<Vec<Piece>> {
+        let end = &self.deployment.state;
+        let (thetas, phis) = match &self.out_of_plane {
+            Some(o) => (&o.model.database.theta1, &o.model.database.phi),
+            None => return None,
+        };
+        let fresh = |state: &DeploymentState| Deployment {
+            params: self.deployment.params.clone(),
+            state: state.clone(),
+            tolerance: self.deployment.tolerance,
+        };
+        let mut scratch = Vec::new();
+        // The deployment just before (`-1`) or after (`1`) the fraction c of
+        // the step, from `state` (at a fraction before it).
+        let side = |state: &DeploymentState, c: f64, sign: f64, scratch: &mut Vec<Event>| {
+            let mut probe = fresh(state);
+            probe
+                .advance(t0 + (c + sign * EVENT_SIDE) * h, env, scratch)
+                .ok()?;
+            Some(probe.state)
+        };
+        // Events inside the step: cuts, or (within KINK_MERGE of an end)
+        // only their rates at that end.
+        let mut first = start.clone();
+        let mut last = end.clone();
+        let mut cuts: Vec<f64> = Vec::new();
+        for c in events.iter().filter_map(event_time).map(|t| (t - t0) / h) {
+            if c <= 0.0 || c >= 1.0 {
+                continue;
+            }
+            if c < KINK_MERGE {
+                first.qd = side(start, c, 1.0, &mut scratch)?.qd;
+            } else if c > 1.0 - KINK_MERGE {
+                last.qd = side(start, c, -1.0, &mut scratch)?.qd;
+            } else if cuts.last().is_none_or(|&p| c - p >= KINK_MERGE) {
+                cuts.push(c);
+            }
+        }
+        // A schedule that the grid's clamp holds still (the stowed wing
+        // below theta1's first line, phi on its latch: the structure
+        // depends on phi, not on theta1) has no kink.
+        let clamp = |x: f64| x.clamp(thetas[0], thetas[thetas.len() - 1]);
+        if cuts.is_empty() && clamp(start.q.x) == clamp(end.q.x) && start.q.y == end.q.y {
+            let mut inner = fresh(start);
+            inner.advance(t0 + 0.5 * h, env, &mut scratch).ok()?;
+            return Some(vec![self.piece(h, &first, &last, &inner.state)]);
+        }
+        let mut inner = fresh(start);
+        let mut pieces = Vec::new();
+        // The current piece's start: its fraction and state (the right
+        // limit at an event).
+        let mut from = (0.0, first);
+        for (k, &to) in cuts.iter().chain([&1.0]).enumerate() {
+            let is_event = k < cuts.len();
+            // The interval's end: just before the event, or the state now.
+            let left = if is_event {
+                side(&inner.state, to, -1.0, &mut scratch)?
+            } else {
+                last.clone()
+            };
+            // Grid crossings inside it, on the cubic Hermite interpolant.
+            let span = (to - from.0) * h;
+            let mut inside: Vec<f64> = [(thetas, 0), (phis, 1)]
+                .iter()
+                .flat_map(|&(grid, j)| {
+                    let (q, qd) = (
+                        |st: &DeploymentState| st.q[j],
+                        |st: &DeploymentState| st.qd[j],
+                    );
+                    crossings(q(&from.1), qd(&from.1), q(&left), qd(&left), span, grid)
+                })
+                .map(|u| from.0 + u * (to - from.0))
+                .collect();
+            inside.sort_by(f64::total_cmp);
+            let mut ends: Vec<f64> = Vec::new();
+            for c in inside {
+                let after = ends.last().copied().unwrap_or(from.0);
+                if c - after >= KINK_MERGE && to - c >= KINK_MERGE {
+                    ends.push(c);
+                }
+            }
+            ends.push(to);
+            // Then evenly, where a piece would turn further than
+            // `aeroelastic.deployment_turn` (the turn taken as proportional
+            // to the time over the interval).
+            let rate = (left.q - from.1.q).abs().max() / (to - from.0);
+            let mut a = from.0;
+            let mut even = Vec::with_capacity(ends.len());
+            for &b in &ends {
+                let n = (rate * (b - a) / self.deployment_turn).ceil().max(1.0);
+                even.extend((1..n as usize).map(|i| a + (b - a) * i as f64 / n));
+                even.push(b);
+                a = b;
+            }
+            let ends = even;
+            for (j, &b) in ends.iter().enumerate() {
+                inner
+                    .advance(t0 + 0.5 * (from.0 + b) * h, env, &mut scratch)
+                    .ok()?;
+                let middle = inner.state.clone();
+                let at_b = if j + 1 == ends.len() {
+                    left.clone()
+                } else {
+                    inner.advance(t0 + b * h, env, &mut scratch).ok()?;
+                    inner.state.clone()
+                };
+                pieces.push(self.piece((b - from.0) * h, &from.1, &at_b, &middle));
+                from = (b, at_b);
+            }
+            if is_event {
+                // After the event: the configuration of its left limit
+                // (continuous across it), the rates of its right one.
+                inner
+                    .advance(t0 + (to + EVENT_SIDE) * h, env, &mut scratch)
+                    .ok()?;
+                from.1.qd = inner.state.qd;
+            }
+        }
+        Some(pieces)
+    }
+
+    /// One piece of a moving step: `h` long from `a` to `b` through `middle`.
+    fn piece(
+        &self,
+        h: f64,
+        a: &DeploymentState,
+        b: &DeploymentState,
+        middle: &DeploymentState,
+    ) -> Piece {
+        let mean = |x: f64, y: f64| 0.5 * (x + y);
+        Piece {
+            h,
+            start: self.configuration(a),
+            end: self.configuration(b),
+            mid: (
+                Schedule {
+                    theta1: mean(a.q.x, b.q.x),
+                    phi: mean(a.q.y, b.q.y),
+                    ..self.schedule_now()
+                },
+                self.forcing(mean(a.qd.x, b.qd.x), mean(a.qd.y, b.qd.y)),
+            ),
+            middle: self.configuration(middle),
         }
     }
 
@@ -717,6 +907,71 @@ impl FoldingWing {
     }
 }
 
+/// One piece of a moving step ([`FoldingWing::moving_pieces`]): its length
+/// and the schedules and forcings at its start, its end and its middle
+/// (`mid`, the mean of the ends, for a step that freezes it).
+struct Piece {
+    h: f64,
+    start: (Schedule, Forcing),
+    end: (Schedule, Forcing),
+    mid: (Schedule, Forcing),
+    middle: (Schedule, Forcing),
+}
+
+/// Kinks of a moving step's schedule closer than this fraction of the step
+/// to another or to an end are not split at (a piece's correction sums
+/// carry 1 / (lambda h)^3 of its slow roots in their rounding: pieces of a
+/// few us would lose digits; a kink left at 0.05 of a piece costs about
+/// 0.05^2 of the error a kink in the middle would).
+pub const KINK_MERGE: f64 = 0.05;
+
+/// How far before and after an event, as a fraction of the step, the
+/// deployment is taken for its rates' left and right limits (the events
+/// are located to 1e-14 s; 1e-7 of a 1 ms step is 1e-10 s).
+const EVENT_SIDE: f64 = 1e-7;
+
+/// The time of an event after which the deployment's rates or
+/// accelerations jump (not the body clearance's).
+fn event_time(e: &Event) -> Option<f64> {
+    match *e {
+        Event::Impulse { time, .. }
+        | Event::Released { time, .. }
+        | Event::LockImpact { time, .. }
+        | Event::StopImpact { time, .. }
+        | Event::LeftStop { time, .. } => Some(time),
+        Event::Deployed { .. } | Event::EnteredBody { .. } | Event::LeftBody { .. } => None,
+    }
+}
+
+/// Where the cubic Hermite interpolant through (q0, v0) and (q1, v1) over
+/// `span` s crosses a line of `grid`, as fractions of the span in (0, 1)
+/// (bisection; only lines with q0 and q1 on either side).
+fn crossings(q0: f64, v0: f64, q1: f64, v1: f64, span: f64, grid: &[f64]) -> Vec<f64> {
+    let p = |u: f64| {
+        let (u2, u3) = (u * u, u * u * u);
+        (2.0 * u3 - 3.0 * u2 + 1.0) * q0
+            + (u3 - 2.0 * u2 + u) * span * v0
+            + (3.0 * u2 - 2.0 * u3) * q1
+            + (u3 - u2) * span * v1
+    };
+    grid.iter()
+        .filter(|&&g| (q0 - g) * (q1 - g) < 0.0)
+        .map(|&g| {
+            let (mut lo, mut hi) = (0.0, 1.0);
+            let below = q0 < g;
+            for _ in 0..60 {
+                let m = 0.5 * (lo + hi);
+                if (p(m) < g) == below {
+                    lo = m;
+                } else {
+                    hi = m;
+                }
+            }
+            0.5 * (lo + hi)
+        })
+        .collect()
+}
+
 impl Default for FoldingWing {
     fn default() -> Self {
         FoldingWing::new()
@@ -827,6 +1082,9 @@ impl Fmi2Model for FoldingWing {
         if r == vr::SCHEDULE_TOLERANCE {
             return self.schedule_tolerance;
         }
+        if r == vr::DEPLOYMENT_TURN {
+            return self.deployment_turn;
+        }
         self.early_model();
         let s = &self.deployment.state;
         let p = &self.params;
@@ -910,6 +1168,9 @@ impl Fmi2Model for FoldingWing {
                     oop.invalidate();
                 }
             }
+        } else if r == vr::DEPLOYMENT_TURN {
+            // (The table's range, 0.005 to 10, is checked before.)
+            self.deployment_turn = value;
         } else if let Some(v) = input_slot(&mut self.inputs, r) {
             *v = value;
         } else if let Some(v) = param_slot(&mut self.params, r) {
@@ -1043,24 +1304,16 @@ impl Fmi2Model for FoldingWing {
         let forcing = self.forcing(mid(before.1.x, s.qd.x), mid(before.1.y, s.qd.y));
         let at_rest = before.0 == s.q;
         let start = start.filter(|_| !at_rest);
-        // The schedules and forcings at the step's two ends, where it moves.
-        let ends = start.as_ref().map(|st| {
-            let start_schedule = Schedule {
-                theta1: before.0.x,
-                phi: before.0.y,
-                ..self.schedule_now()
-            };
-            (
-                (start_schedule, self.forcing(st.qd.x, st.qd.y)),
-                (self.schedule_now(), self.forcing(s.qd.x, s.qd.y)),
-            )
-        });
-        // `aeroelastic.deployment_step` 3 takes a moving configuration at
-        // the middle of the step too, 2 at its two Gauss points: from the
-        // deployment itself advanced there again from the step's start (the
-        // same DOPRI5 core and events: a lock impact inside the step is
-        // where it happens, the rates jump there).
-        let gauss = if let (Some(start), 2 | 3) = (start, self.deployment_step) {
+        // `aeroelastic.deployment_step` 1 and 3 step a moving configuration
+        // in pieces between the kinks of its schedule inside the step (events,
+        // grid lines: [`Self::moving_pieces`]); 2 takes it at the step's two
+        // Gauss points, from the deployment itself advanced there again from
+        // the step's start (the same DOPRI5 core and events).
+        let pieces = match (&start, self.deployment_step) {
+            (Some(st), 1 | 3) => self.moving_pieces(st, current_time, step_size, &env, &events),
+            _ => None,
+        };
+        let gauss = if let (Some(start), 2) = (start, self.deployment_step) {
             let mut inner = Deployment {
                 params: self.deployment.params.clone(),
                 state: start,
@@ -1071,21 +1324,10 @@ impl Fmi2Model for FoldingWing {
                 inner
                     .advance(current_time + c * step_size, &env, &mut scratch)
                     .ok()?;
-                let st = &inner.state;
-                let schedule = Schedule {
-                    theta1: st.q.x,
-                    phi: st.q.y,
-                    ..self.schedule_now()
-                };
-                Some((schedule, self.forcing(st.qd.x, st.qd.y)))
+                Some(self.configuration(&inner.state))
             };
-            if self.deployment_step == 3 {
-                // (The middle of the step, twice: the quadratic form.)
-                at(0.5).map(|m| (m, m))
-            } else {
-                let c = 3f64.sqrt() / 6.0;
-                at(0.5 - c).zip(at(0.5 + c))
-            }
+            let c = 3f64.sqrt() / 6.0;
+            at(0.5 - c).zip(at(0.5 + c))
         } else {
             None
         };
@@ -1104,15 +1346,33 @@ impl Fmi2Model for FoldingWing {
                 }
             }
             let mid = (&schedule, &forcing);
-            let stepped = match (&gauss, &ends, self.deployment_step) {
-                (Some(((sm, fm), _)), Some(((s0, f0), (s1, f1))), 3) => {
-                    oop.advance_end_quadratic(step_size, (s0, f0), (s1, f1), mid, (sm, fm))
+            let stepped = match (&pieces, &gauss, self.deployment_step) {
+                (Some(pieces), _, order) => {
+                    // (A piece that fails leaves the state of the step's
+                    // start, as one step would: kept where there are several.)
+                    let saved = (pieces.len() > 1).then(|| oop.x());
+                    let mut result = Ok(());
+                    for p in pieces {
+                        let (start, end) = ((&p.start.0, &p.start.1), (&p.end.0, &p.end.1));
+                        let mid = (&p.mid.0, &p.mid.1);
+                        result = if order == 3 {
+                            let middle = (&p.middle.0, &p.middle.1);
+                            oop.advance_end_quadratic(p.h, start, end, mid, middle)
+                        } else {
+                            oop.advance_end(p.h, start, end, mid)
+                        };
+                        if result.is_err() {
+                            break;
+                        }
+                    }
+                    if let (Err(_), Some(x)) = (&result, saved) {
+                        oop.invalidate();
+                        *oop.stored_state_mut() = x;
+                    }
+                    result
                 }
-                (Some(((s1, f1), (s2, f2))), _, 2) => {
+                (None, Some(((s1, f1), (s2, f2))), 2) => {
                     oop.advance_moving(step_size, [(s1, f1), (s2, f2)], mid)
-                }
-                (None, Some(((s0, f0), (s1, f1))), 1) => {
-                    oop.advance_end(step_size, (s0, f0), (s1, f1), mid)
                 }
                 _ => oop.advance(step_size, &schedule, &forcing),
             };
@@ -1175,6 +1435,7 @@ impl Fmi2Model for FoldingWing {
         out.extend_from_slice(&self.lag_modes.to_le_bytes());
         out.push(self.deployment_step);
         out.push(self.correction_order);
+        out.extend_from_slice(&self.deployment_turn.to_le_bytes());
         // (A model built early for the outputs is no state: at rest, and
         // built again from the parameters when they are read.)
         match self.out_of_plane.as_ref().filter(|_| !self.early) {
@@ -1293,6 +1554,10 @@ impl Fmi2Model for FoldingWing {
             [o @ 0..=6] => o,
             _ => return Err(bad("values out of range")),
         };
+        restored.deployment_turn = r.f64().ok_or_else(|| bad("truncated"))?;
+        if !(0.005..=10.0).contains(&restored.deployment_turn) {
+            return Err(bad("values out of range"));
+        }
         if restored.modes > variables::MAX_MODES as u32
             || restored.folded_modes > variables::MAX_MODES as u32
             || restored.lag_modes > variables::MAX_MODES as u32

@@ -79,6 +79,7 @@ pub mod vr {
     pub const DEPLOYMENT_STEP: u32 = 132;
     pub const CORRECTION_ORDER: u32 = 133;
     pub const AEROELASTIC_LAG_MODES: u32 = 134;
+    pub const DEPLOYMENT_TURN: u32 = 135;
 
     pub const THETA1: u32 = 200;
     pub const THETA2: u32 = 201;
@@ -147,6 +148,17 @@ pub const SCHEDULE_TOLERANCE: f64 = 0.03;
 /// matrices, where the outputs are read (root loads some 20 times closer
 /// at 1 ms than 0); 3 is the closest at 1 ms on every output measured.
 pub const DEPLOYMENT_STEP: i32 = 3;
+
+/// Start value of `aeroelastic.deployment_turn`, rad: the largest turn of
+/// theta1 or phi over one piece of a moving step (`deployment_step` 1 and
+/// 3 integrate a step in pieces, split at the schedule's kinks and then
+/// evenly where the wing turns further; docs/timedomain.md, "Moving
+/// configuration"). On the shipped database at m = 10, lag_modes 4, 1 ms
+/// steps (bench_fmu, against the same model at 0.1 ms): no split by turn
+/// 1.7e-3 on alpha1 and 8.6e-5 to 3.2e-4 on the others; 0.025 2.3e-5 and
+/// 2.4e-6 to 9.0e-6 for some 1.6 times the CPU time; 0.0125 3.3e-6 and
+/// 1.3e-7 to 2.1e-6 for 2.7 times.
+pub const DEPLOYMENT_TURN: f64 = 0.025;
 
 /// Start value of `aeroelastic.correction_order`, how a step served within
 /// the schedule tolerance is corrected to the current schedule
@@ -308,7 +320,7 @@ pub fn default_params() -> Params {
     Params::paper_table1()
 }
 
-static VARIABLES: [Variable; 90] = {
+static VARIABLES: [Variable; 91] = {
     use Causality::*;
     use Variability::*;
     const D: Params = PAPER_TABLE1;
@@ -404,6 +416,8 @@ static VARIABLES: [Variable; 90] = {
             "with aeroelastic.modes > 0: keeps the aerodynamic lag states (Roger's, 6 per mode) of the lowest this many modes of the reduction's basis only, the faster modes' lags dropped with their lag forces (their quasi-steady A0, A1, A2 forces stay, so the forces stay exact at zero frequency); those modes lie above the fitted reduced frequencies (k = omega b / V of 1 to 3 for the six of 946 to 2465 Hz at m = 10 and 250 m/s, against the fit's 0.5), where the lag terms are the fit's extrapolation. 0 (the default), or at least the basis's size, keeps all; ignored with aeroelastic.modes = 0. Measured on the shipped database at m = 10: 4 keeps 44 of the 80 states, the deployed flutter speed unchanged (649.74 m/s, p-k 649.69) and the outputs within 4.3e-5 of all lags' (V and rho every step); through the C API 1.5 to 1.7 times faster with V and rho every step (at tolerance 0.02 60x, every output within 4.6e-7 of the same model's exact-schedule reference) and 1.7 to 2.7 times during the deployment (README, Lag states of the fast modes)"),
         integer_parameter("aeroelastic.deployment_step", vr::DEPLOYMENT_STEP, DEPLOYMENT_STEP, 0, 3,
             "the out-of-plane step while the wing opens (the configuration moving within the step): 3 (the default) exponential time differencing about the matrices of the step's end configuration, the moving matrices and forcing interpolated quadratically over the step (through its middle, the configuration there from the deployment); 1 the same interpolated linearly; both leave the stiff modes in equilibrium with the end's matrices, where the outputs are read; 0 the matrices frozen at the mean of the step's end configurations (as before: root loads some 20 times further off at 1 ms); 2 the fourth-order commutator-free Magnus step on the step's two Gauss points (two exponentials per step; fourth order where the modes are resolved, the stiff ones as with 0); steps without motion of the configuration are the same with all four (docs/timedomain.md)"),
+        parameter("aeroelastic.deployment_turn", vr::DEPLOYMENT_TURN, DEPLOYMENT_TURN, "rad", 0.005, 10.0,
+            "with aeroelastic.deployment_step 1 or 3: the largest turn of theta1 or phi over one piece of a moving step. Such a step is integrated in pieces: split where the deployment has an event (a lock or stop impact, the latch release) and where theta1 or phi crosses a line of the database's grid (the schedule's kinks), then evenly so that no piece turns by more than this; each piece costs one exponential. 0.025 (the default) keeps the outputs within about 1e-5 of 0.1 ms steps at 1 ms on the shipped database (m = 10, lag_modes 4) for some 1.6 times the CPU time of no such split, 0.0125 within about 2e-6 for 2.7 times; a value above the turn of any step (10) splits at the kinks only (README, The moving step in pieces)"),
         integer_parameter("aeroelastic.correction_order", vr::CORRECTION_ORDER, CORRECTION_ORDER, 0, 6,
             "how a step served within aeroelastic.schedule_tolerance is corrected to the current schedule (exponential time differencing about the cached matrices): 6 (the default) as 5, the cubic then passed a second time, through the first pass's corrected end point instead of the exponential Euler prediction: on the shipped model (m = 10, V and rho every step after the deployment) every output within 1e-6 of the exact-schedule reference at the default tolerance (order 5: alpha1 2.3e-6) and within about 1e-6 at tolerance 0.1, for some 25 % more CPU time per corrected step (README, The cubic iterated); 5 the state cubic over the step (its value and rate at both ends, the rates from the current matrices), with the stiff structural pairs (turning more than 4 rad per step) taken out of the cubic and their free motion exponentiated at the current schedule (their eigenvalues shifted by the schedule's move; the pairs found at each new discretization by inverse iteration from the normal modes): alpha1 some 4 to 7 times and root.force_z 1.6 to 2 times closer than with 4; 4 the cubic alone; 2 and 3 the state linear over the step (ETD2RK); 1 exponential Euler; 0 none (the cached matrices frozen, the steady forces the current schedule's) (docs/timedomain.md)"),
         // ---- outputs -------------------------------------------------------

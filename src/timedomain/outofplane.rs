@@ -2704,11 +2704,21 @@ impl OutOfPlane {
     ) -> Result<(), String> {
         let (se, fe) = end;
         let (s0, f0) = start;
-        if s0.serves(se, &self.model.database, 0.0, true) || se.speed <= 0.0 {
+        // Matrices the same at both ends (the stowed wing below the grid's
+        // first theta1, phi on its latch): the step is frozen at the middle
+        // unless the forcing moves (the rates, with the missile turning),
+        // which the forms below integrate with the end's exponential (the
+        // cached one: a schedule that the clamp holds still keeps it).
+        let db = &self.model.database;
+        let still = s0.serves(se, db, 0.0, true);
+        let forced = f0 != fe || middle.is_some_and(|(_, fm)| fm != fe);
+        if se.speed <= 0.0 || (still && !forced) {
             return self.advance(h, mid.0, mid.1);
         }
         let reuse = self.step.as_ref().is_some_and(|st| {
-            st.schedule == *se && (st.h - h).abs() <= STEP_MATCH * h && st.correction.is_some()
+            (st.schedule == *se || (still && st.schedule.serves(se, db, 0.0, true)))
+                && (st.h - h).abs() <= STEP_MATCH * h
+                && st.correction.is_some()
         });
         if !reuse {
             // The step about to be replaced was, while the wing moves, the
