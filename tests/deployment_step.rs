@@ -488,7 +488,7 @@ fn path_error(m: &OutOfPlaneModel, a: &[DVector<f64>], r: &[DVector<f64>], part:
 }
 
 #[test]
-#[ignore = "about a minute in release: scripts/test.sh runs it with the ignored tests"]
+#[ignore = "about 30 s in release: scripts/test.sh runs it with the ignored tests"]
 fn the_moving_step_split_at_its_kinks_follows_runge_kutta_along_the_deployment() {
     let st = WingStructure::new(&Params::default(), &wing_options()).unwrap();
     let m = Arc::new(OutOfPlaneModel::new(st, kinked_database()).unwrap());

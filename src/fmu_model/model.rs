@@ -432,40 +432,61 @@ impl FoldingWing {
             tolerance: self.deployment.tolerance,
         };
         let mut scratch = Vec::new();
+        // How far from an event its limits are taken, as a fraction of the
+        // step: at least 1 ns (the deployment advanced again locates an
+        // event within some 1e-12 relative of its angles, over their rate,
+        // of the main run's), at most a tenth of a merged kink's reach.
+        let eps = (EVENT_SIDE_S / h).clamp(EVENT_SIDE, 0.1 * KINK_MERGE);
         // The deployment just before (`-1`) or after (`1`) the fraction c of
         // the step, from `state` (at a fraction before it).
         let side = |state: &DeploymentState, c: f64, sign: f64, scratch: &mut Vec<Event>| {
             let mut probe = fresh(state);
             probe
-                .advance(t0 + (c + sign * EVENT_SIDE) * h, env, scratch)
+                .advance(t0 + (c + sign * eps) * h, env, scratch)
                 .ok()?;
             Some(probe.state)
         };
-        // Events inside the step: cuts, or (within KINK_MERGE of an end)
-        // only their rates at that end.
+        // Events in the step (its ends included: a time event at its start
+        // fires after `start` was taken): cuts, or, within KINK_MERGE of an
+        // end, only their rates there (the right limit of the last such
+        // event at the start, the left limit of the first at the end).
         let mut first = start.clone();
         let mut last = end.clone();
         let mut cuts: Vec<f64> = Vec::new();
-        for c in events.iter().filter_map(event_time).map(|t| (t - t0) / h) {
-            if c <= 0.0 || c >= 1.0 {
+        let mut near_end: Option<f64> = None;
+        let mut times: Vec<f64> = events
+            .iter()
+            .filter_map(event_time)
+            .map(|t| (t - t0) / h)
+            .collect();
+        times.sort_by(f64::total_cmp);
+        for c in times {
+            if !(0.0..=1.0).contains(&c) {
                 continue;
             }
             if c < KINK_MERGE {
                 first.qd = side(start, c, 1.0, &mut scratch)?.qd;
             } else if c > 1.0 - KINK_MERGE {
-                last.qd = side(start, c, -1.0, &mut scratch)?.qd;
+                near_end = near_end.or(Some(c));
             } else if cuts.last().is_none_or(|&p| c - p >= KINK_MERGE) {
                 cuts.push(c);
             }
         }
+        if let Some(c) = near_end {
+            last.qd = side(start, c, -1.0, &mut scratch)?.qd;
+        }
         // A schedule that the grid's clamp holds still (the stowed wing
         // below theta1's first line, phi on its latch: the structure
         // depends on phi, not on theta1) has no kink.
+        // Nor does a wing out of the air (V = 0: the step is frozen at its
+        // middle, and pieces of other lengths would each take an
+        // exponential).
         let clamp = |x: f64| x.clamp(thetas[0], thetas[thetas.len() - 1]);
-        if cuts.is_empty() && clamp(start.q.x) == clamp(end.q.x) && start.q.y == end.q.y {
+        let still = clamp(start.q.x) == clamp(end.q.x) && start.q.y == end.q.y;
+        if self.inputs.speed <= 0.0 || (cuts.is_empty() && still) {
             let mut inner = fresh(start);
             inner.advance(t0 + 0.5 * h, env, &mut scratch).ok()?;
-            return Some(vec![self.piece(h, &first, &last, &inner.state)]);
+            return Some(vec![self.piece(h, &first, &last, Some(&inner.state))]);
         }
         let mut inner = fresh(start);
         let mut pieces = Vec::new();
@@ -526,43 +547,43 @@ impl FoldingWing {
                     inner.advance(t0 + b * h, env, &mut scratch).ok()?;
                     inner.state.clone()
                 };
-                pieces.push(self.piece((b - from.0) * h, &from.1, &at_b, &middle));
+                pieces.push(self.piece((b - from.0) * h, &from.1, &at_b, Some(&middle)));
                 from = (b, at_b);
             }
             if is_event {
                 // After the event: the configuration of its left limit
                 // (continuous across it), the rates of its right one.
-                inner
-                    .advance(t0 + (to + EVENT_SIDE) * h, env, &mut scratch)
-                    .ok()?;
+                inner.advance(t0 + (to + eps) * h, env, &mut scratch).ok()?;
                 from.1.qd = inner.state.qd;
             }
         }
         Some(pieces)
     }
 
-    /// One piece of a moving step: `h` long from `a` to `b` through `middle`.
+    /// One piece of a moving step: `h` long from `a` to `b` through `middle`
+    /// (None: the mean of the ends).
     fn piece(
         &self,
         h: f64,
         a: &DeploymentState,
         b: &DeploymentState,
-        middle: &DeploymentState,
+        middle: Option<&DeploymentState>,
     ) -> Piece {
         let mean = |x: f64, y: f64| 0.5 * (x + y);
+        let mid = (
+            Schedule {
+                theta1: mean(a.q.x, b.q.x),
+                phi: mean(a.q.y, b.q.y),
+                ..self.schedule_now()
+            },
+            self.forcing(mean(a.qd.x, b.qd.x), mean(a.qd.y, b.qd.y)),
+        );
         Piece {
             h,
             start: self.configuration(a),
             end: self.configuration(b),
-            mid: (
-                Schedule {
-                    theta1: mean(a.q.x, b.q.x),
-                    phi: mean(a.q.y, b.q.y),
-                    ..self.schedule_now()
-                },
-                self.forcing(mean(a.qd.x, b.qd.x), mean(a.qd.y, b.qd.y)),
-            ),
-            middle: self.configuration(middle),
+            mid,
+            middle: middle.map_or(mid, |m| self.configuration(m)),
         }
     }
 
@@ -926,9 +947,13 @@ struct Piece {
 pub const KINK_MERGE: f64 = 0.05;
 
 /// How far before and after an event, as a fraction of the step, the
-/// deployment is taken for its rates' left and right limits (the events
-/// are located to 1e-14 s; 1e-7 of a 1 ms step is 1e-10 s).
+/// deployment is taken for its rates' left and right limits, and at least
+/// how far in seconds ([`EVENT_SIDE_S`]): the deployment advanced again
+/// from the step's start takes other DOPRI5 steps than the main run and
+/// locates an event within some 1e-12 of the angles over their rate of
+/// it (up to about 1e-9 s for a slow stop impact).
 const EVENT_SIDE: f64 = 1e-7;
+const EVENT_SIDE_S: f64 = 1e-9;
 
 /// The time of an event after which the deployment's rates or
 /// accelerations jump (not the body clearance's).
@@ -1309,8 +1334,19 @@ impl Fmi2Model for FoldingWing {
         // grid lines: [`Self::moving_pieces`]); 2 takes it at the step's two
         // Gauss points, from the deployment itself advanced there again from
         // the step's start (the same DOPRI5 core and events).
+        // (Should the deployment advanced again fail inside the step, the
+        // step is one piece, its middle the mean of its ends.)
         let pieces = match (&start, self.deployment_step) {
-            (Some(st), 1 | 3) => self.moving_pieces(st, current_time, step_size, &env, &events),
+            (Some(st), 1 | 3) => self
+                .moving_pieces(st, current_time, step_size, &env, &events)
+                .or_else(|| {
+                    Some(vec![self.piece(
+                        step_size,
+                        st,
+                        &self.deployment.state,
+                        None,
+                    )])
+                }),
             _ => None,
         };
         let gauss = if let (Some(start), 2) = (start, self.deployment_step) {

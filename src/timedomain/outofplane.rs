@@ -940,6 +940,12 @@ struct Correction {
     solve: BlockSolve,
     /// With order [`STIFF`]: the stiff pairs of A0.
     stiff: Option<Box<StiffPairs>>,
+    /// Whether the pairs were sought (`stiff` is None also where A0 has
+    /// none): a step discretized without them (about a moving step's
+    /// end, [`OutOfPlane::advance_end_quadratic`]) seeks them when it
+    /// first serves another schedule corrected
+    /// ([`OutOfPlane::seek_stiff_pairs`]).
+    sought: bool,
     /// V^-1 when the step is modal (the sums are formed in x, the state is
     /// in the modal coordinates: `zeta = V^-1 x`).
     inverse: Option<DMatrix<f64>>,
@@ -2339,6 +2345,10 @@ impl OutOfPlane {
             staged = Some((Box::new(step), state));
         }
         let fresh = fresh || upgrade || settle;
+        if !fresh && !exact {
+            self.seek_stiff_pairs()?;
+        }
+        let db = &self.model.database;
         let (st, state) = match &staged {
             Some((st, state)) => (&**st, state),
             None => (self.step.as_deref().expect("not fresh"), &self.state),
@@ -2716,7 +2726,12 @@ impl OutOfPlane {
             return self.advance(h, mid.0, mid.1);
         }
         let reuse = self.step.as_ref().is_some_and(|st| {
-            (st.schedule == *se || (still && st.schedule.serves(se, db, 0.0, true)))
+            // (Under the clamp a dense step only: a modal one would send the
+            // step to the frozen one below.)
+            let clamped = still
+                && st.schedule.serves(se, db, 0.0, true)
+                && matches!(st.map, Map::Dense { .. });
+            (st.schedule == *se || clamped)
                 && (st.h - h).abs() <= STEP_MATCH * h
                 && st.correction.is_some()
         });
@@ -2942,6 +2957,7 @@ impl OutOfPlane {
         };
         let st = self.model.structure_at(s.theta1, s.phi)?;
         let accel = self.model.accel(s, &st)?;
+        let sought = stiff.is_some();
         let stiff = stiff
             .and_then(|phi| StiffPairs::new((ss, &st, &accel), (&self.model.database, s), h, phi))
             .map(Box::new);
@@ -2949,8 +2965,46 @@ impl OutOfPlane {
             accel,
             solve,
             stiff,
+            sought,
             inverse: None,
         })))
+    }
+
+    /// The stiff pairs of the cached step, where the stiff orders ask for
+    /// them and it was discretized without them (about a moving step's
+    /// end, which does not split): sought as [`Self::correction`] would
+    /// have (the same function of the step's schedule, length and
+    /// transition), so that the step is what a restore discretizes at its
+    /// key ([`Self::restore_caches`]) once it serves another schedule
+    /// corrected. (Without it, after the deployment V or rho moving within
+    /// the tolerance were corrected without the split until the next
+    /// discretization, and a state restored there continued with it.)
+    fn seek_stiff_pairs(&mut self) -> Result<(), String> {
+        if !self.stiff() {
+            return Ok(());
+        }
+        let model = self.model.clone();
+        let Some(st) = self.step.as_deref_mut() else {
+            return Ok(());
+        };
+        let (Some(c), Map::Dense { transition, .. }) = (st.correction.as_deref_mut(), &st.map)
+        else {
+            return Ok(());
+        };
+        if c.sought || c.inverse.is_some() {
+            return Ok(());
+        }
+        let (ss, _) = model.state_space(&st.schedule)?;
+        let structure = model.structure_at(st.schedule.theta1, st.schedule.phi)?;
+        c.stiff = StiffPairs::new(
+            (&ss, &structure, &c.accel),
+            (&model.database, &st.schedule),
+            st.h,
+            transition,
+        )
+        .map(Box::new);
+        c.sought = true;
+        Ok(())
     }
 
     /// An impulse `impulse` (N.s, along +z) at the local point (s, c) of
