@@ -37,6 +37,11 @@
 //!   (events, grid lines) about 9 times closer than one piece per step,
 //!   and by the default `aeroelastic.deployment_turn` too some 10 to 20
 //!   times closer again.
+//! - a state saved right after a moving step (its discretization about the
+//!   end has no stiff pairs; a restore recomputes it with them) continues
+//!   bit for bit as V then moves within the schedule tolerance: the step
+//!   seeks its pairs when it first serves corrected (without that, the
+//!   states differ from the first corrected step).
 //! - `aeroelastic.deployment_step` outside 0 to 3 is refused by name
 //!   through the C API; a state saved during the deployment continues bit
 //!   for bit in an instance of another form (the form is in the state).
@@ -51,7 +56,7 @@ use foldingwing::model::params::Params;
 use foldingwing::structure::WingStructure;
 use foldingwing::timedomain::database::{Database, DatabaseOptions};
 use foldingwing::timedomain::outofplane::{
-    commutator_free_magnus4, frozen_step, Forcing, OutOfPlane, OutOfPlaneModel, Schedule,
+    commutator_free_magnus4, frozen_step, Forcing, OutOfPlane, OutOfPlaneModel, Schedule, ITERATED,
 };
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
@@ -554,4 +559,62 @@ fn the_moving_step_split_at_its_kinks_follows_runge_kutta_along_the_deployment()
         assert!(e_split[p] < 0.2 * e_whole[p], "{e_split:?} {e_whole:?}");
         assert!(e_turned[p] < 0.2 * e_split[p], "{e_turned:?} {e_split:?}");
     }
+}
+
+/// After a moving step, whose discretization about its end takes no stiff
+/// pairs, the wing at rest there and V moving within the schedule
+/// tolerance: the step serves corrected, with the pairs it then seeks, as
+/// a state restored right after the moving step finds them (its caches
+/// recomputed at their keys, with the pairs): both continue bit for bit.
+#[test]
+fn a_state_saved_after_a_moving_step_continues_bit_for_bit_as_v_moves() {
+    let m = model();
+    let fresh = || {
+        let mut o = OutOfPlane::new(m.clone());
+        o.order = ITERATED;
+        o.tolerance = 0.03;
+        o
+    };
+    let h = 1e-3;
+    let mut oop = fresh();
+    // Moving from rest for 10 ms along the prescribed path.
+    for i in 0..10 {
+        let t = i as f64 * h;
+        let ((s0, f0), (s1, f1), (sm, fm)) = (at(t), at(t + h), at(t + 0.5 * h));
+        oop.advance_end_quadratic(h, (&s0, &f0), (&s1, &f1), (&sm, &fm), (&sm, &fm))
+            .unwrap();
+    }
+    let (s_end, f_end) = at(10.0 * h);
+    let f_rest = Forcing {
+        phi_dot: 0.0,
+        ..f_end
+    };
+    // Saved here, restored into another instance.
+    let saved = (oop.stored_state().clone(), oop.cache_keys());
+    let mut restored = fresh();
+    *restored.stored_state_mut() = saved.0;
+    restored.restore_caches(saved.1 .0, saved.1 .1).unwrap();
+    assert!(
+        restored.stiff_pairs() > 0,
+        "the coarse model has stiff pairs at 1 ms"
+    );
+    // At rest at the end configuration, V moving by up to 2 %.
+    for k in 0..30 {
+        let s = Schedule {
+            speed: s_end.speed * (1.0 + 0.02 * (0.3 * k as f64).sin()),
+            ..s_end
+        };
+        for o in [&mut oop, &mut restored] {
+            o.advance(h, &s, &f_rest).unwrap();
+        }
+        let (a, b) = (oop.x(), restored.x());
+        assert!(
+            a.iter()
+                .zip(b.iter())
+                .all(|(p, q)| p.to_bits() == q.to_bits()),
+            "step {k}: the continued and the restored states differ"
+        );
+    }
+    // (The continued step sought its pairs once it served corrected.)
+    assert_eq!(oop.stiff_pairs(), restored.stiff_pairs());
 }
