@@ -379,6 +379,16 @@ impl FoldingWing {
         }
     }
 
+    /// The deployment again from `state` (of this step), to be advanced
+    /// inside the step: the same parameters and tolerance.
+    fn replay(&self, state: &DeploymentState) -> Deployment {
+        Deployment {
+            params: self.deployment.params.clone(),
+            state: state.clone(),
+            tolerance: self.deployment.tolerance,
+        }
+    }
+
     /// The schedule (configuration of `state`, the inputs of now) and
     /// forcing (its rates) of a deployment state.
     fn configuration(&self, state: &DeploymentState) -> (Schedule, Forcing) {
@@ -422,15 +432,9 @@ impl FoldingWing {
         events: &[Event],
     ) -> Option<Vec<Piece>> {
         let end = &self.deployment.state;
-        let (thetas, phis) = match &self.out_of_plane {
-            Some(o) => (&o.model.database.theta1, &o.model.database.phi),
-            None => return None,
-        };
-        let fresh = |state: &DeploymentState| Deployment {
-            params: self.deployment.params.clone(),
-            state: state.clone(),
-            tolerance: self.deployment.tolerance,
-        };
+        let db = &self.out_of_plane.as_ref()?.model.database;
+        let (thetas, phis) = (&db.theta1, &db.phi);
+        let fresh = |state: &DeploymentState| self.replay(state);
         let mut scratch = Vec::new();
         // How far from an event its limits are taken, as a fraction of the
         // step: at least 1 ns (the deployment advanced again locates an
@@ -481,8 +485,10 @@ impl FoldingWing {
         // Nor does a wing out of the air (V = 0: the step is frozen at its
         // middle, and pieces of other lengths would each take an
         // exponential).
-        let clamp = |x: f64| x.clamp(thetas[0], thetas[thetas.len() - 1]);
-        let still = clamp(start.q.x) == clamp(end.q.x) && start.q.y == end.q.y;
+        let still = self
+            .configuration(start)
+            .0
+            .serves(&self.configuration(end).0, db, 0.0, true);
         if self.inputs.speed <= 0.0 || (cuts.is_empty() && still) {
             let mut inner = fresh(start);
             inner.advance(t0 + 0.5 * h, env, &mut scratch).ok()?;
@@ -1350,11 +1356,7 @@ impl Fmi2Model for FoldingWing {
             _ => None,
         };
         let gauss = if let (Some(start), 2) = (start, self.deployment_step) {
-            let mut inner = Deployment {
-                params: self.deployment.params.clone(),
-                state: start,
-                tolerance: self.deployment.tolerance,
-            };
+            let mut inner = self.replay(&start);
             let mut scratch = Vec::new();
             let mut at = |c: f64| -> Option<(Schedule, Forcing)> {
                 inner

@@ -765,7 +765,13 @@ impl Schedule {
     /// grid's first theta1, so the stowed wing keeps one discretization
     /// (`clamp_theta1`; the output maps need the actual theta1, which
     /// places the masses).
-    fn serves(&self, other: &Schedule, db: &Database, tol: f64, clamp_theta1: bool) -> bool {
+    pub(crate) fn serves(
+        &self,
+        other: &Schedule,
+        db: &Database,
+        tol: f64,
+        clamp_theta1: bool,
+    ) -> bool {
         let clamp = |grid: &[f64], x: f64| x.clamp(grid[0], grid[grid.len() - 1]);
         let t1 = |x: f64| {
             if clamp_theta1 {
